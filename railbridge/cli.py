@@ -10,21 +10,21 @@
 - ``railbridge models``: the bundled parameter files and the installed vehicle types.
 
 Progress goes to stderr through :mod:`logging` (``--quiet`` keeps only warnings). Exit status:
-0 done, 1 some scenario of a study failed, 2 bad input or a failed solve.
+0 done, 1 some scenario of a study failed, 2 bad input or a failed solve, 130 interrupted.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import logging
+import os
 import sys
 from pathlib import Path
 from typing import Any
 
 from .constants import STANDARD_GRAVITY
 from .errors import RailbridgeError
-from .io import write_json
+from .io import check_output_folder, json_text, write_json
 from .parameters import catalogue, models_directory
 from .version import __version__
 
@@ -36,7 +36,10 @@ DEFAULT_OUTPUT = Path("results")
 MODEL_KINDS = ("vehicles", "bridges", "trains", "irregularities", "scenarios", "studies")
 """The folders of ``models/`` that ``railbridge models`` lists."""
 
-EXIT_DONE, EXIT_FAILED_SCENARIOS, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_DONE, EXIT_FAILED_SCENARIOS, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
+"""Exit status: done; some scenario of a study failed (the others are in its table); bad input or
+a failed solve (one line saying what and where); interrupted (Ctrl-C: a study resumes where it
+stopped)."""
 """Exit statuses."""
 
 logger = logging.getLogger("railbridge")
@@ -84,7 +87,7 @@ def _modes(args: argparse.Namespace) -> int:
     write_json(output / "modes.json", summary)
     print(f"Written: {output / 'modes.json'}, " + ", ".join(str(f) for f in figures))
     if args.json:
-        print(json.dumps(summary))
+        print(json_text(summary))
     return EXIT_DONE
 
 
@@ -95,6 +98,7 @@ def _run(args: argparse.Namespace) -> int:
 
     scenario = load_scenario(args.scenario)
     output = Path(args.output) if args.output else DEFAULT_OUTPUT / scenario.meta.name
+    check_output_folder(output)  # before the work, not after it
     logger.info(f"railbridge {__version__}: scenario {scenario.meta.name!r} -> {output}")
     run = run_scenario(scenario, compare_load_models=not args.no_compare)
     summary = write_results(run, output, report=not args.no_report)
@@ -102,7 +106,7 @@ def _run(args: argparse.Namespace) -> int:
     print(format_summary(summary))
     print(f"Written: {output}/ ({', '.join(dict.fromkeys(written))})")
     if args.json:
-        print(json.dumps({k: v for k, v in summary.items() if k != "metadata"}))
+        print(json_text({k: v for k, v in summary.items() if k != "metadata"}))
     return EXIT_DONE
 
 
@@ -268,7 +272,8 @@ def _configure_logging(quiet: bool) -> logging.Handler:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``railbridge`` command; returns the exit status."""
+    """Entry point of the ``railbridge`` command; returns the exit status (:data:`EXIT_DONE`,
+    :data:`EXIT_FAILED_SCENARIOS`, :data:`EXIT_BAD_INPUT`, :data:`EXIT_INTERRUPTED`)."""
     args = _parser().parse_args(argv)
     handler = _configure_logging(args.quiet)
     try:
@@ -276,6 +281,16 @@ def main(argv: list[str] | None = None) -> int:
     except RailbridgeError as error:
         print(f"railbridge: error: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        # a study's store keeps every finished record: the same command resumes it
+        print("railbridge: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # the reader went away (railbridge models | head -1): end quietly, and keep Python from
+        # complaining again when it flushes stdout at exit
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_DONE
     finally:
         logger.removeHandler(handler)
         logger.setLevel(logging.NOTSET)

@@ -52,6 +52,10 @@ __all__ = [
     "wheel_notch",
 ]
 
+WAVELENGTH_BOUNDS = (1e-3, 1e5)
+"""Limits of a rail undulation's wavelength [m]: from rail corrugation (centimetres) to the
+longest track geometry (hundreds of metres), with margin."""
+
 RAILS = ("left", "right")
 """The two rails, left at +y."""
 
@@ -216,17 +220,23 @@ class Undulation(Parameters):
 
     rail: str = choice_field(RAILS)
     direction: str = choice_field(DIRECTIONS)
-    amplitude: float = quantity("m", "non_negative")
-    length: float = quantity("m")
-    half_waves: float = quantity("-")
-    phase: float = quantity("rad", "any", default=0.0)
-    start: float | None = quantity("m", "any", default=None)
-    end: float | None = quantity("m", "any", default=None)
+    amplitude: float = quantity("m", "non_negative", bounds=(0.0, 1.0), usual=(0.0, 0.05))
+    length: float = quantity("m", bounds=(1e-3, 1e5), usual=(1.0, 5000.0))
+    half_waves: float = quantity("-", bounds=(1e-6, 1e6))
+    phase: float = quantity("rad", "any", default=0.0, bounds=(-1e4, 1e4), usual=(-100.0, 100.0))
+    start: float | None = quantity("m", "any", default=None, bounds=(-1e6, 1e6))
+    end: float | None = quantity("m", "any", default=None, bounds=(-1e6, 1e6))
 
     def _check(self) -> None:
         if self.start is not None and self.end is not None and not self.start < self.end:
             raise ParameterError(
                 f"Undulation.start must be < end = {self.end!r} [m], got {self.start!r}"
+            )
+        if not WAVELENGTH_BOUNDS[0] <= self.wavelength <= WAVELENGTH_BOUNDS[1]:
+            raise ParameterError(
+                f"Undulation wavelength 2 length / half_waves = {self.wavelength:g} [m] must be "
+                f"between {WAVELENGTH_BOUNDS[0]:g} and {WAVELENGTH_BOUNDS[1]:g} [m] (length = "
+                f"{self.length!r}, half_waves = {self.half_waves!r})"
             )
 
     @property
@@ -262,10 +272,10 @@ class Notch(Parameters):
         those of the vehicle type, checked against the vehicle by the run, not here.
     """
 
-    circumference: float = quantity("m")
-    first_impact: float = quantity("m", "any")
-    depth: float = quantity("m", "non_negative")
-    length: float = quantity("m")
+    circumference: float = quantity("m", bounds=(0.1, 20.0), usual=(1.5, 4.5))
+    first_impact: float = quantity("m", "any", bounds=(-1e6, 1e6))
+    depth: float = quantity("m", "non_negative", bounds=(0.0, 0.05), usual=(0.0, 0.005))
+    length: float = quantity("m", bounds=(1e-4, 20.0), usual=(0.005, 0.2))
     cars: tuple[int, ...] = ()
     wheels: tuple[str, ...] = ()
 

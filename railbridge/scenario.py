@@ -85,8 +85,8 @@ class Conditions(Parameters):
         Gravitational acceleration [m/s^2] (deck self-weight and the cars' weights).
     """
 
-    speed: float = quantity("m/s")
-    gravity: float = quantity("m/s^2", "non_negative")
+    speed: float = quantity("m/s", bounds=(1e-3, 200.0), usual=(1.0, 120.0))
+    gravity: float = quantity("m/s^2", "non_negative", bounds=(0.0, 30.0), usual=(9.7, 10.0))
 
 
 @dataclass(frozen=True, slots=True)
@@ -119,11 +119,15 @@ class PassageOptions(Parameters):
 
     load_model: str = choice(LOAD_MODELS, default="condensed")
     load_scheme: str = choice(LOAD_SCHEMES, default="consistent")
-    load_height: float = quantity("m", "any", default=0.0)
-    time_step: float | None = quantity("s", default=None)
-    time_after: float = quantity("s", "non_negative", default=1.0)
+    load_height: float = quantity("m", "any", default=0.0, bounds=(-20.0, 20.0), usual=(-5.0, 5.0))
+    time_step: float | None = quantity("s", default=None, bounds=(1e-7, 1.0), usual=(1e-5, 0.02))
+    time_after: float = quantity(
+        "s", "non_negative", default=1.0, bounds=(0.0, 600.0), usual=(0.0, 30.0)
+    )
     bridge_model: str = choice(BRIDGE_MODELS, default="fe")
-    cutoff_frequency: float = quantity("Hz", default=MODAL_CUTOFF_FREQUENCY)
+    cutoff_frequency: float = quantity(
+        "Hz", default=MODAL_CUTOFF_FREQUENCY, bounds=(1e-3, 1e5), usual=(30.0, 5000.0)
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,7 +154,7 @@ class QuasiStaticOptions(Parameters):
     impact_code: str = choice(IMPACT_CODES, default="NBR 7187")
     lateral_fraction: float = quantity("-", "fraction", default=0.2)
     lateral_direction: int = choice((1, -1), default=-1)
-    lateral_load_height: float | None = quantity("m", "any", default=None)
+    lateral_load_height: float | None = quantity("m", "any", default=None, bounds=(-20.0, 20.0))
     track: str = choice(TRACK_FORMS, default="direct")
     comfort: str = choice(tuple(en1990_comfort_levels()), default="very good")
 

@@ -361,14 +361,17 @@ def solve_newmark(
         after_assemble()
     if inputs:
         mbs.SetPreStepUserFunction(exudyn_pre_step)
+    printing = exu.config.printToConsole
+    exu.config.printToConsole = False  # Exudyn's banners: our error says what failed
     try:
         if grid is None:
             success = mbs.SolveDynamic(settings, storeSolver=False)
         else:
             success = _solve_segments(mbs, settings, step_segments(visited), time_step)
     except (exu.ExudynError, RuntimeError) as error:  # a failing pre-step: a RuntimeError
-        raise SimulationError(f"{what} failed: {error}") from error
+        raise SimulationError(f"{what} failed: {_explained(error)}") from error
     finally:
+        exu.config.printToConsole = printing
         if inputs:
             # the system holds the function and the function the system: a cycle through C++
             # that Python's collector cannot see, which kept every solved system (its sensors,
@@ -376,6 +379,17 @@ def solve_newmark(
             mbs.SetPreStepUserFunction(0)
     if success is False:
         raise SimulationError(f"{what} failed (Exudyn's solver returned False)")
+
+
+def _explained(error: BaseException) -> str:
+    """Exudyn's message without its source location, with what to try."""
+    message = str(error).split(" [Python file")[0].strip()
+    if "factorized" in message or "singular" in message.lower():
+        message += (
+            " (the system's matrix is singular: a body or a deck that can move as a rigid body, "
+            "a zero mass or stiffness; check the supports and the parameters)"
+        )
+    return message
 
 
 def _solve_segments(

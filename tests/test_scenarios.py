@@ -74,10 +74,10 @@ def test_a_bridge_step_too_long_for_the_passage_is_refused():
     from railbridge.analysis import run_scenario
 
     scenario = load_scenario("paper-n5")
-    scenario = dataclasses.replace(
-        scenario, passage=dataclasses.replace(scenario.passage, time_step=1e9)
-    )
-    with pytest.raises(
-        ParameterError, match=r"passage\.time_step = 1e\+09 s leaves fewer than 100"
-    ):
+    from railbridge.errors import RailbridgeWarning
+
+    with pytest.warns(RailbridgeWarning, match="outside the usual range"):
+        passage = dataclasses.replace(scenario.passage, time_step=0.5)
+    scenario = dataclasses.replace(scenario, passage=passage)
+    with pytest.raises(ParameterError, match=r"passage\.time_step = 0\.5 s leaves fewer than 100"):
         run_scenario(scenario)

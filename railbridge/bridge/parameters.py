@@ -40,8 +40,8 @@ class Material(Parameters):
         Poisson's ratio nu [-]; the shear modulus is E / (2 (1 + nu)).
     """
 
-    elastic_modulus: float = quantity("N/m^2")
-    poisson_ratio: float = quantity("-", "fraction")
+    elastic_modulus: float = quantity("N/m^2", bounds=(1e6, 1e13), usual=(5e9, 2.5e11))
+    poisson_ratio: float = quantity("-", "fraction", bounds=(0.0, 0.5), usual=(0.1, 0.35))
 
     @property
     def shear_modulus(self) -> float:
@@ -74,13 +74,13 @@ class BridgeSection(Parameters):
         Not used by the Euler-Bernoulli beam by default: see :class:`railbridge.bridge.BeamModel`.
     """
 
-    area: float = quantity("m^2")
-    vertical_bending_inertia: float = quantity("m^4")
-    lateral_bending_inertia: float = quantity("m^4")
-    torsion_constant: float = quantity("m^4")
-    mass_per_length: float = quantity("kg/m")
-    torsional_mass_inertia: float = quantity("kg m^2/m")
-    bending_mass_inertia: float = quantity("kg m^2/m")
+    area: float = quantity("m^2", bounds=(1e-4, 1e3), usual=(0.01, 100.0))
+    vertical_bending_inertia: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    lateral_bending_inertia: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    torsion_constant: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    mass_per_length: float = quantity("kg/m", bounds=(1.0, 1e7), usual=(100.0, 1e6))
+    torsional_mass_inertia: float = quantity("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
+    bending_mass_inertia: float = quantity("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
 
     @property
     def density(self) -> float:
@@ -102,9 +102,9 @@ class BridgeGeometry(Parameters):
         Lateral distance of the track axis from the deck axis, positive to the left (+y) [m].
     """
 
-    span_length: float = quantity("m")
-    number_of_elements: int = quantity("-")
-    track_eccentricity: float = quantity("m", "any")
+    span_length: float = quantity("m", bounds=(1.0, 2000.0), usual=(5.0, 300.0))
+    number_of_elements: int = quantity("-", bounds=(1, 20000), usual=(4, 2000))
+    track_eccentricity: float = quantity("m", "any", bounds=(-50.0, 50.0), usual=(-10.0, 10.0))
 
     def _check(self) -> None:
         if not isinstance(self.number_of_elements, int):
@@ -141,8 +141,28 @@ class Supports(Parameters):
 
     def _check(self) -> None:
         for name in ("start", "end"):
-            for dof in getattr(self, name):
+            held = getattr(self, name)
+            for dof in held:
                 check_choice(f"Supports.{name} degree of freedom", dof, DOF_NAMES)
+            if len(set(held)) != len(held):
+                raise ParameterError(f"Supports.{name} names a DOF twice: {list(held)}")
+        start, end = set(self.start), set(self.end)
+        # a beam on two bearings moves as a rigid body unless each of its six rigid motions is
+        # held: the axial translation and the twist at one end at least, each transverse
+        # translation at both ends or with its bending rotation at one
+        missing = [dof for dof in ("ux", "rx") if dof not in start | end]
+        for translation, rotation in (("uy", "rz"), ("uz", "ry")):
+            both = translation in start and translation in end
+            clamped = any({translation, rotation} <= ends for ends in (start, end))
+            if not (both or clamped):
+                missing.append(
+                    f"{translation} at both ends (or {translation} and {rotation} at one)"
+                )
+        if missing:
+            raise ParameterError(
+                f"Supports: the deck can move as a rigid body (start = {list(self.start)}, "
+                f"end = {list(self.end)}); it needs {', '.join(missing)}"
+            )
 
 
 @dataclass(frozen=True, slots=True)
@@ -162,9 +182,9 @@ class BridgeDamping(Parameters):
         Which of the two the Rayleigh coefficients are fitted to.
     """
 
-    damping_ratio: float = quantity("-", "fraction")
-    frequencies: tuple[float, ...] = quantity("Hz")
-    modes: tuple[int, ...] = quantity("-", default=(1, 5))
+    damping_ratio: float = quantity("-", "fraction", usual=(0.002, 0.1))
+    frequencies: tuple[float, ...] = quantity("Hz", bounds=(1e-3, 1e4), usual=(0.1, 1000.0))
+    modes: tuple[int, ...] = quantity("-", default=(1, 5), bounds=(1, 1000))
     reference: str = choice(("frequencies", "modes"), default="frequencies")
 
     def _check(self) -> None:

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from ..codes import code_coefficients
-from ..io import write_json, write_text
+from ..io import atomic_folder, write_json, write_text
 from ..parameters import load_published
 from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
@@ -154,18 +154,20 @@ def write_results(run: Any, folder: str | Path, *, report: bool = True) -> dict[
     run : ScenarioRun
         A finished run.
     folder : str or Path
-        The results folder.
+        The results folder: written whole (a hidden sibling folder renamed onto it at the end,
+        :func:`railbridge.io.atomic_folder`), replacing what was there; a failure leaves it as it
+        was.
     report : bool
         Also write ``report.md`` and ``amplification.png``.
     """
-    folder = Path(folder)
-    run.result.save(folder)
-    summary = summarise(run)
-    written = [path.name for path in _figures(run, folder)]
-    if report:
-        written += [path.name for path in _report_files(run, folder, summary)]
-    summary = {**summary, "figures": [name for name in written if name.endswith(".png")]}
-    write_json(folder / "summary.json", summary)
+    with atomic_folder(folder) as partial:
+        run.result.save(partial)
+        summary = summarise(run)
+        written = [path.name for path in _figures(run, partial)]
+        if report:
+            written += [path.name for path in _report_files(run, partial, summary)]
+        summary = {**summary, "figures": [name for name in written if name.endswith(".png")]}
+        write_json(partial / "summary.json", summary)
     return summary
 
 

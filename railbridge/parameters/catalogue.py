@@ -113,13 +113,49 @@ def resolve_reference(kind: str, reference: str, referring_file: Path, key: str)
         raise ParameterError(f"{referring_file}: {key} = {reference!r}: {error}") from error
 
 
+MAXIMUM_FILE_SIZE = 10 * 2**20
+"""Largest parameter file read [bytes]: the bundled ones are a few kilobytes."""
+
+
 def read_toml(path: Path) -> dict[str, Any]:
-    """Parse a TOML file, turning syntax errors into :class:`ParameterError`."""
+    """Read a TOML parameter file: UTF-8 (a byte-order mark is accepted), anything else refused.
+
+    Raises
+    ------
+    ParameterError
+        Naming the file: if it cannot be read, is larger than :data:`MAXIMUM_FILE_SIZE`, is not
+        UTF-8 text (UTF-16, Latin-1 with accents, binary), or is not valid TOML (with TOML's
+        line and column), or nests too deeply.
+    """
     try:
-        with open(path, "rb") as stream:
-            return tomllib.load(stream)
+        size = path.stat().st_size
+        if size > MAXIMUM_FILE_SIZE:
+            raise ParameterError(
+                f"{path}: {size} bytes; a parameter file is at most {MAXIMUM_FILE_SIZE} bytes"
+            )
+        data = path.read_bytes()
+    except OSError as error:
+        raise ParameterError(f"{path}: cannot be read: {error.strerror or error}") from error
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise ParameterError(f"{path}: is UTF-16 text; save it as UTF-8 (TOML files are UTF-8)")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        byte = data[error.start : error.start + 1]
+        raise ParameterError(
+            f"{path}: is not UTF-8 text (byte {error.start}: {byte!r}); save it as UTF-8 "
+            "(TOML files are UTF-8), or it is not a parameter file"
+        ) from None
+    if "\x00" in text:
+        raise ParameterError(f"{path}: holds NUL characters: not a text file")
+    try:
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         raise ParameterError(f"{path}: not valid TOML: {error}") from error
+    except RecursionError:
+        raise ParameterError(f"{path}: its arrays or tables nest too deeply") from None
 
 
 def load_published(name_or_path: str | Path) -> dict[str, Any]:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import types
 import typing
+import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,7 +24,7 @@ from typing import Any, TypeVar
 
 from .. import arguments
 from ..arguments import Check
-from ..errors import ParameterError
+from ..errors import ParameterError, RailbridgeWarning
 
 __all__ = [
     "Meta",
@@ -38,7 +39,18 @@ __all__ = [
 P = TypeVar("P")
 
 
-def quantity(unit: str, check: Check = "positive", default: Any = dataclasses.MISSING) -> Any:
+Bounds = tuple[float, float]
+"""(lower, upper) limits of a quantity, in its unit."""
+
+
+def quantity(
+    unit: str,
+    check: Check = "positive",
+    default: Any = dataclasses.MISSING,
+    *,
+    bounds: Bounds | None = None,
+    usual: Bounds | None = None,
+) -> Any:
     """A dataclass field holding a number with a unit and a range check.
 
     Parameters
@@ -50,8 +62,25 @@ def quantity(unit: str, check: Check = "positive", default: Any = dataclasses.MI
     default : optional
         Default value; without it the key is required in a file. A default of None makes the
         field optional (None: not given).
+    bounds : (float, float), optional
+        Hard limits (inclusive): a value outside is refused, as physically meaningless for a
+        railway bridge or its traffic, or beyond what the solvers can take (with the limits in
+        the message).
+    usual : (float, float), optional
+        Soft limits (inclusive): a value outside is accepted with a
+        :class:`~railbridge.errors.RailbridgeWarning` (an unusual value: a typing error?).
     """
-    return field(default=default, metadata={"unit": unit, "check": check})
+    metadata: dict[str, Any] = {"unit": unit, "check": check}
+    if bounds is not None:
+        metadata["bounds"] = bounds
+    if usual is not None:
+        metadata["usual"] = usual
+    return field(default=default, metadata=metadata)
+
+
+def _limits_text(limits: Bounds, unit: str) -> str:
+    low, high = limits
+    return f"between {low:g} and {high:g} [{unit}]"
 
 
 def choice(allowed: Iterable[Any], default: Any = dataclasses.MISSING) -> Any:
@@ -79,6 +108,7 @@ class Parameters:
     __slots__ = ()
 
     def __post_init__(self) -> None:
+        unusual = []
         for f in dataclasses.fields(self):  # type: ignore[arg-type]
             value = getattr(self, f.name)
             where = f"{type(self).__name__}.{f.name}"
@@ -89,6 +119,7 @@ class Parameters:
             if check is None or (value is None and f.default is None):
                 continue
             unit = f.metadata["unit"]
+            bounds, usual = f.metadata.get("bounds"), f.metadata.get("usual")
             for v in value if isinstance(value, tuple) else (value,):
                 if not arguments.is_number(v):
                     raise ParameterError(f"{where} must be a number [{unit}], got {v!r}")
@@ -96,7 +127,17 @@ class Parameters:
                     raise ParameterError(
                         f"{where} must be {arguments.range_text(check)} [{unit}], got {v!r}"
                     )
+                if bounds is not None and not bounds[0] <= v <= bounds[1]:
+                    raise ParameterError(f"{where} must be {_limits_text(bounds, unit)}, got {v!r}")
+                if usual is not None and not usual[0] <= v <= usual[1]:
+                    unusual.append(
+                        f"{where} = {v!r} [{unit}] is outside the usual range "
+                        f"({_limits_text(usual, unit)}): is it meant?"
+                    )
         self._check()
+        # only a valid object warns: an error says what is wrong first
+        for message in unusual:
+            warnings.warn(message, RailbridgeWarning, stacklevel=3)
 
     def _check(self) -> None:
         """Cross-field checks; override in subclasses."""
@@ -190,7 +231,17 @@ def build_table(cls: type[P], table: dict[str, Any], path: Path, table_name: str
         else:
             values[name] = coerce(table[name], hint, where, unit)
     try:
-        return cls(**values)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", RailbridgeWarning)
+            built = cls(**values)
+        for warning in caught:
+            if issubclass(warning.category, RailbridgeWarning):
+                warnings.warn(f"{path}: [{table_name}] {warning.message}", RailbridgeWarning, 2)
+            else:
+                warnings.warn_explicit(
+                    warning.message, warning.category, warning.filename, warning.lineno
+                )
+        return built
     except ParameterError as error:
         key = _failed_field(str(error), fields)
         value = f" = {values[key]!r}" if key in values else ""

@@ -12,6 +12,8 @@ from __future__ import annotations
 import contextlib
 import multiprocessing
 import os
+import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from typing import Any, Protocol
@@ -44,6 +46,26 @@ class Pool(Protocol):
         """Cancel the tasks not started yet."""
 
 
+PARENT_POLL = 0.5
+"""How often a worker looks whether the process that started it is still there [s]."""
+
+
+def watch_parent(parent: int) -> None:
+    """In a pool worker: end the worker when its parent is gone (killed, say), instead of
+    computing on for nobody. A daemon thread polls the parent's process id."""
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL)
+        os._exit(EXIT_ORPHANED)
+
+    threading.Thread(target=watch, name="railbridge-parent-watch", daemon=True).start()
+
+
+EXIT_ORPHANED = 3
+"""Exit status of a worker whose parent died."""
+
+
 def default_processes() -> int:
     """All cores: ``os.cpu_count()`` (1 if unknown)."""
     return os.cpu_count() or 1
@@ -60,7 +82,10 @@ class LocalPool:
         self._saved_environment = {name: os.environ.get(name) for name in WORKER_ENVIRONMENT}
         os.environ.update(WORKER_ENVIRONMENT)
         self._executor = ProcessPoolExecutor(
-            max_workers=processes, mp_context=multiprocessing.get_context(START_METHOD)
+            max_workers=processes,
+            mp_context=multiprocessing.get_context(START_METHOD),
+            initializer=watch_parent,
+            initargs=(os.getpid(),),
         )
 
     def submit(self, function: Callable[[Any], Any], argument: Any, key: str) -> Future:

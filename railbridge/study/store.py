@@ -10,7 +10,10 @@ that compute the same thing share a key.
 
 Each record is written with :func:`railbridge.io.write_json` (a temporary file renamed onto its
 name), so a record is either complete or absent; an interrupted sweep finds every finished
-scenario, and a failed one with its error message.
+scenario, and a failed one with its error message. A record carries its format and the SHA-256
+checksum of its contents: one that does not check (edited, truncated, of an older format, its
+outputs emptied, under another key's name) is treated as absent, and its scenario is computed
+again.
 """
 
 from __future__ import annotations
@@ -26,12 +29,14 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
-from ..io import write_json
+from ..io import strict_json, write_json
 from ..scenario import Scenario
 from ..version import __version__
 
 __all__ = [
     "RECORD_FORMAT",
+    "record_checks",
+    "sealed",
     "MemoryStore",
     "ScenarioStore",
     "canonical_json",
@@ -39,8 +44,8 @@ __all__ = [
     "scenario_key",
 ]
 
-RECORD_FORMAT = 1
-"""Version of the record layout; a change makes every older record a miss."""
+RECORD_FORMAT = 2
+"""Version of the record layout; a change makes every older record a miss (2: with a checksum)."""
 
 EXCLUDED_FIELDS = ("meta",)
 """Fields left out of a scenario's inputs (descriptions, not inputs)."""
@@ -110,6 +115,31 @@ def scenario_key(scenario: Scenario) -> str:
     return hashlib.sha256(canonical_json(document).encode("utf-8")).hexdigest()
 
 
+def _checksum(record: dict[str, Any]) -> str:
+    body = {k: v for k, v in record.items() if k != "checksum"}
+    return hashlib.sha256(canonical_json(strict_json(body)).encode("utf-8")).hexdigest()
+
+
+def sealed(record: dict[str, Any]) -> dict[str, Any]:
+    """The record as stored: strict JSON data with its format and checksum."""
+    body = strict_json({**{k: v for k, v in record.items() if k != "checksum"}})
+    body["format"] = RECORD_FORMAT
+    return {**body, "checksum": _checksum(body)}
+
+
+def record_checks(record: Any, key: str) -> bool:
+    """A stored record is whole: of this format, under its own key, with a status, a non-empty
+    table of outputs if done (an error text if failed), and the checksum of its contents."""
+    if not isinstance(record, dict) or record.get("format") != RECORD_FORMAT:
+        return False
+    if record.get("key") != key or record.get("checksum") != _checksum(record):
+        return False
+    if record.get("status") == "done":
+        outputs = record.get("outputs")
+        return isinstance(outputs, dict) and bool(outputs)
+    return record.get("status") == "failed" and isinstance(record.get("error"), str)
+
+
 class ScenarioStore:
     """Finished scenarios as ``<folder>/<key>.json`` records.
 
@@ -136,23 +166,22 @@ class ScenarioStore:
         return self.folder / f"{key}.json"
 
     def get(self, key: str) -> dict[str, Any] | None:
-        """The record of ``key``, or None if there is none (or it is of another format)."""
+        """The record of ``key``, or None if there is none or it does not check
+        (:func:`record_checks`)."""
         path = self.path(key)
         if not path.is_file():
             return None
         try:
             record = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError):
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError):
             return None
-        if not isinstance(record, dict) or record.get("format") != RECORD_FORMAT:
-            return None
-        return record
+        return record if record_checks(record, key) else None
 
     def put(self, record: dict[str, Any]) -> Path:
-        """Store a record atomically under its ``key``."""
+        """Store a record atomically under its ``key``, with its format and checksum."""
         if record.get("status") not in ("done", "failed"):
             raise ParameterError(f"record status must be 'done' or 'failed', got {record!r}")
-        return write_json(self.path(record["key"]), {**record, "format": RECORD_FORMAT})
+        return write_json(self.path(record["key"]), sealed(record))
 
     def __contains__(self, key: str) -> bool:
         return self.get(key) is not None

@@ -40,10 +40,10 @@ class BodyInertia(Parameters):
         Moment of inertia about the vertical axis z [kg m^2].
     """
 
-    mass: float = quantity("kg")
-    roll_inertia: float = quantity("kg m^2")
-    pitch_inertia: float = quantity("kg m^2")
-    yaw_inertia: float = quantity("kg m^2")
+    mass: float = quantity("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
+    roll_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
+    pitch_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
+    yaw_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,10 +62,12 @@ class Suspension(Parameters):
         Lateral viscous damping [N s/m].
     """
 
-    vertical_stiffness: float = quantity("N/m")
-    lateral_stiffness: float = quantity("N/m")
-    vertical_damping: float = quantity("N s/m", "non_negative")
-    lateral_damping: float = quantity("N s/m", "non_negative")
+    vertical_stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    lateral_stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    vertical_damping: float = quantity(
+        "N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7)
+    )
+    lateral_damping: float = quantity("N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7))
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,14 +94,14 @@ class CarGeometry(Parameters):
         Lateral half-spacing of the secondary springs, l_v [m].
     """
 
-    car_length: float = quantity("m")
-    bogie_spacing: float = quantity("m")
-    wheelbase: float = quantity("m")
-    carbody_height: float = quantity("m", "non_negative")
-    secondary_height: float = quantity("m", "non_negative")
-    bogie_height: float = quantity("m", "non_negative")
-    primary_half_spacing: float = quantity("m")
-    secondary_half_spacing: float = quantity("m")
+    car_length: float = quantity("m", bounds=(0.5, 100.0), usual=(5.0, 40.0))
+    bogie_spacing: float = quantity("m", bounds=(0.1, 100.0), usual=(1.0, 30.0))
+    wheelbase: float = quantity("m", bounds=(0.1, 20.0), usual=(1.0, 5.0))
+    carbody_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
+    secondary_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
+    bogie_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
+    primary_half_spacing: float = quantity("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
+    secondary_half_spacing: float = quantity("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
 
     def _check(self) -> None:
         if self.bogie_spacing >= self.car_length:

@@ -60,7 +60,14 @@ from .base import BODY_DOFS, VehicleType
 from .linear import linear_vehicle
 from .run_options import RunOptions, choose_time_step
 
-__all__ = ["VehicleRun", "check_notch_wheels", "run_on_rigid_deck", "steady_state"]
+__all__ = [
+    "VehicleRun",
+    "check_notch_wheels",
+    "highest_frequency",
+    "run_on_rigid_deck",
+    "run_time_step",
+    "steady_state",
+]
 
 NEWTON_TOLERANCES = (1e-10, 1e-6)
 """(relative [-], absolute [N]) Newton tolerances of the preloaded (nonlinear) reading: contact
@@ -262,6 +269,28 @@ def check_notch_wheels(vehicle: VehicleType, irregularities: Any) -> None:
                 )
 
 
+def highest_frequency(vehicle: VehicleType, options: RunOptions) -> float:
+    """The highest frequency a run resolves [Hz]: the options', else the vehicle's highest
+    linear mode."""
+    if options.highest_frequency is not None:
+        return options.highest_frequency
+    return float(linear_vehicle(vehicle).frequencies()[-1])
+
+
+def run_time_step(
+    vehicle: VehicleType, irregularities: Any, *, speed: float, options: RunOptions
+) -> float:
+    """A run's (fine) time step [s], from :func:`~.run_options.choose_time_step` on the
+    vehicle's highest frequency, the rails' shortest wavelength and the shortest notch."""
+    return choose_time_step(
+        speed,
+        highest_frequency=highest_frequency(vehicle, options),
+        shortest_wavelength=irregularities.shortest_wavelength,
+        shortest_notch=irregularities.shortest_notch,
+        time_step=options.time_step,
+    )
+
+
 def _offsets_on_grid(
     vehicle: VehicleType,
     irregularities: Any,
@@ -282,16 +311,8 @@ def _offsets_on_grid(
 ]:
     """The run's (fine) step, number of steps, times, positions, prescribed wheel offsets, the
     wheels' notch depths, and the steps a variable-step run visits (None: every step)."""
-    highest = options.highest_frequency
-    if highest is None:
-        highest = float(linear_vehicle(vehicle).frequencies()[-1])
-    step = choose_time_step(
-        speed,
-        highest_frequency=highest,
-        shortest_wavelength=irregularities.shortest_wavelength,
-        shortest_notch=irregularities.shortest_notch,
-        time_step=options.time_step,
-    )
+    highest = highest_frequency(vehicle, options)
+    step = run_time_step(vehicle, irregularities, speed=speed, options=options)
     distance = end - start + options.run_in
     steps = math.ceil(distance / (speed * step))
     times = np.arange(steps + 1) * step

@@ -158,8 +158,12 @@ class RunOptions(Parameters):
     sampling: str = choice(SAMPLINGS, default="wheel")
     gravity_stiffness: bool = False
     initial_state: str = choice(INITIAL_STATES, default="steady")
-    run_in: float = quantity("m", "non_negative", default=0.0)
-    time_step: float | None = quantity("s", default=None)
-    highest_frequency: float | None = quantity("Hz", default=None)
+    run_in: float = quantity(
+        "m", "non_negative", default=0.0, bounds=(0.0, 1e5), usual=(0.0, 5000.0)
+    )
+    time_step: float | None = quantity("s", default=None, bounds=(1e-7, 0.1), usual=(1e-6, 0.01))
+    highest_frequency: float | None = quantity(
+        "Hz", default=None, bounds=(1e-3, 1e5), usual=(1.0, 1000.0)
+    )
     stepping: str = choice(STEPPINGS, default="variable")
     rail_input: str = choice(RAIL_INPUTS, default="symbolic")

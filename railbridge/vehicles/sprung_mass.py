@@ -29,9 +29,9 @@ class SprungMassBody(Parameters):
         Spacing of consecutive sprung masses in a train [m].
     """
 
-    mass: float = quantity("kg")
-    height: float = quantity("m")
-    length: float = quantity("m")
+    mass: float = quantity("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
+    height: float = quantity("m", bounds=(1e-3, 10.0), usual=(0.1, 5.0))
+    length: float = quantity("m", bounds=(0.1, 100.0), usual=(1.0, 40.0))
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,8 +46,8 @@ class SprungMassSuspension(Parameters):
         Vertical viscous damping [N s/m].
     """
 
-    stiffness: float = quantity("N/m")
-    damping: float = quantity("N s/m", "non_negative")
+    stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    damping: float = quantity("N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7))
 
 
 @dataclass(frozen=True, slots=True)

@@ -48,9 +48,11 @@ class TrainComposition(Parameters):
     """
 
     vehicle: str
-    number_of_units: int = quantity("-")
-    cars_per_unit: int = quantity("-")
-    gap_between_units: float = quantity("m", "non_negative", default=0.0)
+    number_of_units: int = quantity("-", bounds=(1, 100), usual=(1, 20))
+    cars_per_unit: int = quantity("-", bounds=(1, 100), usual=(1, 30))
+    gap_between_units: float = quantity(
+        "m", "non_negative", default=0.0, bounds=(0.0, 1000.0), usual=(0.0, 50.0)
+    )
 
     def _check(self) -> None:
         for name in ("number_of_units", "cars_per_unit"):

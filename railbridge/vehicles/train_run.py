@@ -21,7 +21,7 @@ from ..errors import ParameterError
 from .rigid_deck import RunOptions, VehicleRun, run_on_rigid_deck
 from .train import Train
 
-__all__ = ["TrainRun", "run_train"]
+__all__ = ["TrainRun", "distinct_runs", "run_extent", "run_train"]
 
 POSITION_MARGIN = 1.0
 """Track run before the first wheel reaches the span and after the last leaves it [m]."""
@@ -113,6 +113,40 @@ EXTENTS = ("wheels", "centre")
 centre of gravity is."""
 
 
+def run_extent(
+    train: Train, irregularities: Any, *, span_length: float, extent: str = "wheels"
+) -> tuple[float, float]:
+    """The car positions a train run covers, (start, end) [m] (see :func:`run_train`'s
+    ``extent``): from where the first wheel (or the centre of gravity) reaches the span, or
+    before a notch's first impact, to where the last one leaves it, with a margin."""
+    vehicle = train.vehicle
+    if extent == "wheels":
+        reach = [w.position[0] for w in vehicle.wheels()]
+    else:
+        reach = [vehicle.centre_of_gravity[0]]
+    start = -max(reach) - POSITION_MARGIN
+    end = span_length - min(reach) + POSITION_MARGIN
+    # a notch's impacts are not part of the steady start: begin before the first one
+    first_impacts = [
+        notch.first_impact - wheel.position[0]
+        for notch in irregularities.notches
+        for wheel in vehicle.wheels()
+        if any(notch.applies_to(car, wheel.name) for car in range(1, train.number_of_cars + 1))
+    ]
+    if first_impacts:
+        start = min(start, min(first_impacts) - POSITION_MARGIN)
+    return start, end
+
+
+def distinct_runs(train: Train, irregularities: Any) -> int:
+    """How many rigid-deck simulations a train run needs: one per distinct set of notches met
+    by the cars' wheels (cars with the same excitation share one run)."""
+    wheels = tuple(w.name for w in train.vehicle.wheels())
+    return len(
+        {_excitation_key(irregularities, car, wheels) for car in range(1, train.number_of_cars + 1)}
+    )
+
+
 def run_train(
     train: Train,
     irregularities: Any,
@@ -159,21 +193,7 @@ def run_train(
                     f"{train.number_of_cars}"
                 )
     vehicle = train.vehicle
-    if extent == "wheels":
-        reach = [w.position[0] for w in vehicle.wheels()]
-    else:
-        reach = [vehicle.centre_of_gravity[0]]
-    start = -max(reach) - POSITION_MARGIN
-    end = span_length - min(reach) + POSITION_MARGIN
-    # a notch's impacts are not part of the steady start: begin before the first one
-    first_impacts = [
-        notch.first_impact - wheel.position[0]
-        for notch in irregularities.notches
-        for wheel in vehicle.wheels()
-        if any(notch.applies_to(car, wheel.name) for car in range(1, train.number_of_cars + 1))
-    ]
-    if first_impacts:
-        start = min(start, min(first_impacts) - POSITION_MARGIN)
+    start, end = run_extent(train, irregularities, span_length=span_length, extent=extent)
     wheels = tuple(w.name for w in vehicle.wheels())
     keys: dict[tuple, int] = {}
     runs: list[VehicleRun] = []
