@@ -42,6 +42,7 @@ from .bridge.modes import BeamModes, beam_modes
 from .bridge.moving_loads import MovingLoads
 from .bridge.passage import BridgeResponse, solve_passage
 from .bridge.sections import SECTION_FORCES, Readings, quantity_histories, quantity_readings
+from .budget import check_budget
 from .codes import en1990_acceleration_frequency
 from .errors import ParameterError
 from .load_models import load_points, passage_loads
@@ -412,6 +413,8 @@ def run_scenario(
     _check_time_step(scenario)
     bridge = scenario.bridge
     load_model = scenario.passage.load_model
+    extent = "centre" if load_model == "condensed" and not compare_load_models else "wheels"
+    check_budget(scenario, where=f"scenario {scenario.meta.name!r}", extent=extent)
     note(f"cars on the rigid deck: {scenario.train.number_of_cars} cars ...")
     train_run = run_train(
         scenario.train,
@@ -420,7 +423,7 @@ def run_scenario(
         span_length=bridge.geometry.span_length,
         gravity=scenario.conditions.gravity,
         options=scenario.vehicle_run,
-        extent="centre" if load_model == "condensed" and not compare_load_models else "wheels",
+        extent=extent,
     )
     note(
         f"  {train_run.number_of_simulations} simulation(s), step {train_run.time_step:.3g} s",

@@ -97,12 +97,21 @@ def number(name: str, value: Any, unit: str, check: Check = "any") -> float:
     return float(value)
 
 
-def integer(name: str, value: Any, unit: str = "-", minimum: int | None = None) -> int:
-    """An integer (not a bool, not a float), at least ``minimum`` when given."""
+def integer(
+    name: str,
+    value: Any,
+    unit: str = "-",
+    minimum: int | None = None,
+    maximum: int | None = None,
+) -> int:
+    """An integer (not a bool, not a float), at least ``minimum`` and at most ``maximum`` when
+    given."""
     if isinstance(value, bool) or not isinstance(value, int | np.integer):
         raise ParameterError(f"{name} must be an integer [{unit}], got {value!r}")
     if minimum is not None and value < minimum:
         raise ParameterError(f"{name} must be >= {minimum} [{unit}], got {value!r}")
+    if maximum is not None and value > maximum:
+        raise ParameterError(f"{name} must be <= {maximum} [{unit}], got {value!r}")
     return int(value)
 
 

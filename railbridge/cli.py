@@ -10,7 +10,8 @@
 - ``railbridge models``: the bundled parameter files and the installed vehicle types.
 
 Progress goes to stderr through :mod:`logging` (``--quiet`` keeps only warnings). Exit status:
-0 done, 1 some scenario of a study failed, 2 bad input or a failed solve, 130 interrupted.
+0 done, 1 some scenario of a study failed, 2 bad input, a failed solve or a file that cannot be
+written (a full disk, say: the results folder there before is left as it was), 130 interrupted.
 """
 
 from __future__ import annotations
@@ -286,14 +287,23 @@ def main(argv: list[str] | None = None) -> int:
         print("railbridge: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
     except BrokenPipeError:
-        # the reader went away (railbridge models | head -1): end quietly, and keep Python from
-        # complaining again when it flushes stdout at exit
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        return EXIT_DONE
+        return _quiet_pipe()
+    except OSError as error:
+        # a full or read-only disk while writing: nothing half-written is left (atomic folders)
+        where = f" {error.filename}" if error.filename else ""
+        print(f"railbridge: error: cannot write{where}: {error.strerror or error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     finally:
         logger.removeHandler(handler)
         logger.setLevel(logging.NOTSET)
+
+
+def _quiet_pipe() -> int:
+    # the reader went away (railbridge models | head -1): end quietly, and keep Python from
+    # complaining again when it flushes stdout at exit
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    return EXIT_DONE
 
 
 def console() -> None:

@@ -39,6 +39,7 @@ __all__ = [
     "car_loads",
     "load_points",
     "passage_loads",
+    "passage_window",
     "static_loads",
 ]
 
@@ -149,6 +150,18 @@ def _smoothed(values: np.ndarray, window: int) -> np.ndarray:
     return uniform_filter1d(values, size=window, axis=0, mode="nearest")
 
 
+def passage_window(
+    train: Train, load_model: str, span_length: float, speed: float, time_after: float
+) -> tuple[float, float]:
+    """Where the first car's centre is when a passage starts [m], and how long it lasts [s]:
+    from :data:`ENTRY_MARGIN` before the first load reaches the span to ``time_after`` after the
+    last leaves it (:func:`passage_loads`)."""
+    points = load_points(train.vehicle, load_model, "centre")
+    start = -points.front - ENTRY_MARGIN
+    end = span_length - points.rear + train.car_offsets[-1] + ENTRY_MARGIN
+    return start, (end - start) / speed + time_after
+
+
 def passage_loads(
     train_run: Any,
     *,
@@ -187,11 +200,8 @@ def passage_loads(
     time_step = number("time_step", time_step, "s", "positive")
     time_after = number("time_after", time_after, "s", "non_negative")
     train, speed = train_run.train, train_run.speed
-    vehicle = train.vehicle
-    points = load_points(vehicle, load_model, "centre")
-    start = -points.front - ENTRY_MARGIN
-    end = span_length - points.rear + train.car_offsets[-1] + ENTRY_MARGIN
-    duration = (end - start) / speed + time_after
+    start, duration = passage_window(train, load_model, span_length, speed, time_after)
+    points = load_points(train.vehicle, load_model, "centre")
     times = np.arange(int(np.ceil(duration / time_step)) + 1) * time_step
     head = start + speed * times
     window = max(1, round(time_step / train_run.time_step))
@@ -200,7 +210,7 @@ def passage_loads(
         run = train_run.car_run(car)
         at = train_run.car_position(car, head)
         history = _smoothed(
-            car_loads(vehicle, run.vertical_force, run.lateral_force, load_model), window
+            car_loads(train.vehicle, run.vertical_force, run.lateral_force, load_model), window
         )
         loads = np.zeros((times.size, *history.shape[1:]))
         for point in range(history.shape[1]):

@@ -37,6 +37,7 @@ from .parameters import (
     Parameters,
     build_table,
     choice,
+    published_part,
     quantity,
     read_toml,
     resolve,
@@ -233,6 +234,8 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
             raise ParameterError(f"{path}: missing table [{key}]")
         values[key] = build_table(cls, document[key], path, key)
     names: ModelNames = values["models"]
+    if values["meta"].reference is not None:
+        published_part(values["meta"].reference, f"{path}: [meta] reference")
     return Scenario(
         meta=values["meta"],
         names=names,

@@ -40,7 +40,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     # 4: the load models; the scenario that ties the models together
     ("load_models", "scenario"),
     # 5
-    ("assessment",),
+    ("assessment", "budget"),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run

@@ -22,7 +22,7 @@ from typing import Any
 
 from ..codes import code_coefficients
 from ..io import atomic_folder, write_json, write_text
-from ..parameters import load_published
+from ..parameters import published_part
 from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
 from .figures import plot_amplification, plot_envelopes, plot_histories, plot_vehicle_run
@@ -44,9 +44,8 @@ def published_column(reference: str | None) -> dict[str, float]:
     """The published values a scenario compares with: ``"paper-table4 n5"`` -> {result: value}."""
     if not reference:
         return {}
-    name, column = reference.split()
-    table = load_published(name)
-    return {row["result"]: float(row[column]) for row in table["row"] if column in row}
+    table, column = published_part(reference, "[meta] reference")
+    return {row["result"]: float(row[column]) for row in table.get("row", []) if column in row}
 
 
 def summarise(run: Any) -> dict[str, Any]:

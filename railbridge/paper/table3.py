@@ -60,7 +60,13 @@ def compare_table3(
         (``paper_hz`` where the paper's shell mode is the beam's mode, else None);
         ``"bridge_shell_only"``: the paper's shell modes a beam does not have.
     """
-    table = load_published(published)
+    table = load_published(
+        published,
+        required={
+            "car": {"mode": int, "frequency": float, "label": str},
+            "bridge": {"mode": int, "frequency": float},
+        },
+    )
     car_modes = vehicle_modes
     if len(car_modes) < len(table["car"]):
         raise ParameterError(
@@ -68,6 +74,10 @@ def compare_table3(
         )
     car = []
     for row in table["car"]:
+        if row["mode"] > len(car_modes):
+            raise ParameterError(
+                f"{published}: [car] mode {row['mode']}, but the vehicle has {len(car_modes)} modes"
+            )
         i = row["mode"] - 1
         model = float(car_modes.frequencies[i])
         car.append(

@@ -83,7 +83,12 @@ def reproduce_table4(
         "assumptions": [...], "phases": phases}`` in the paper's units (kN m, kN, mm).
     """
     integer("phases", phases, minimum=1)
-    published = {row["result"]: row for row in load_published("paper-table4")["row"]}
+    published = {
+        row["result"]: row
+        for row in load_published("paper-table4", required={"row": {"result": str, "unit": str}})[
+            "row"
+        ]
+    }
     scenarios = {column: load_scenario(name) for column, name in PAPER_CASES}
     first = scenarios["n5"]
     models: dict[str, dict[str, dict[str, float]]] = {}
@@ -121,7 +126,9 @@ def reproduce_table4(
                 }
                 row["same_sign"] = {key: c["same_sign"] for key, c in comparison.items()}
         rows.append(row)
-    paper_acceleration = load_published("paper-table4")["other"]["max_midspan_acceleration"]
+    paper_acceleration = load_published(
+        "paper-table4", required={"other": {"max_midspan_acceleration": float}}
+    )["other"]["max_midspan_acceleration"]
     assumptions = list(first.meta.assumptions) + [
         f"Dynamic maxima: the worst over {phases} equal shift(s) of all undulation phases "
         "(the paper gives no phase)."

@@ -9,6 +9,7 @@ reference against itself: a path relative to the referring file's folder, then a
 
 from __future__ import annotations
 
+import math
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -22,6 +23,7 @@ __all__ = [
     "catalogue",
     "load_published",
     "models_directory",
+    "published_part",
     "read_toml",
     "resolve",
     "resolve_reference",
@@ -158,14 +160,115 @@ def read_toml(path: Path) -> dict[str, Any]:
         raise ParameterError(f"{path}: its arrays or tables nest too deeply") from None
 
 
-def load_published(name_or_path: str | Path) -> dict[str, Any]:
+def _published_value(value: Any, where: str) -> None:
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ParameterError(f"{where} must be a finite number, got {value!r}")
+    if isinstance(value, list):
+        for index, item in enumerate(value):
+            _published_value(item, f"{where}[{index}]")
+    elif isinstance(value, dict):
+        raise ParameterError(f"{where} must be a number, a string or a list, got a table")
+
+
+PUBLISHED_LIMIT = 1e9
+"""The largest positive integer or number a required key of a published set may hold."""
+
+
+def load_published(
+    name_or_path: str | Path, *, required: dict[str, dict[str, type]] | None = None
+) -> dict[str, Any]:
     """Load a published data set from ``models/published`` (a table of the paper, say).
 
-    Returns the file's tables as plain data; ``[meta]`` is required.
+    Returns the file's tables as plain data; ``[meta]`` is required. Every other table is a
+    table of values or an array of tables (rows) of numbers (finite), strings and lists.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+    required : dict of str to dict of str to type, optional
+        Tables the caller reads, each with the keys every row must have and their type
+        (``{"row": {"result": str}}``); an ``int`` or ``float`` key must be positive.
+
+    Raises
+    ------
+    ParameterError
+        Naming the file, the table, the row and the key.
     """
     path = resolve("published", name_or_path)
     document = read_toml(path)
     if "meta" not in document:
         raise ParameterError(f"{path}: missing table [meta]")
     build_table(Meta, document["meta"], path, "meta")
+    for key, table in document.items():
+        if key == "meta":
+            continue
+        rows = table if isinstance(table, list) else [table]
+        for index, row in enumerate(rows, start=1):
+            where = f"{path}: [{key}]" + (f" row {index}" if isinstance(table, list) else "")
+            if not isinstance(row, dict):
+                raise ParameterError(f"{where} must be a table, got {row!r}")
+            for field, value in row.items():
+                _published_value(value, f"{where} {field!r}")
+    for key, fields in (required or {}).items():
+        if key not in document:
+            raise ParameterError(f"{path}: missing table [{key}]{suggest(key, list(document))}")
+        table = document[key]
+        rows = table if isinstance(table, list) else [table]
+        for index, row in enumerate(rows, start=1):
+            for field, kind in fields.items():
+                where = f"{path}: [{key}] row {index}"
+                if field not in row:
+                    raise ParameterError(f"{where} missing key {field!r}")
+                value = row[field]
+                if kind is str and not isinstance(value, str):
+                    raise ParameterError(f"{where} {field!r} must be a string, got {value!r}")
+                if kind in (int, float) and (
+                    isinstance(value, bool)
+                    or not isinstance(value, int if kind is int else int | float)
+                    or not 0 < value < PUBLISHED_LIMIT
+                ):
+                    what = "an integer" if kind is int else "a number"
+                    raise ParameterError(
+                        f"{where} {field!r} must be {what} > 0 (and < {PUBLISHED_LIMIT:g}), "
+                        f"got {value!r}"
+                    )
     return document
+
+
+def published_part(reference: str, where: str) -> tuple[dict[str, Any], str]:
+    """A ``[meta] reference`` (``"<published set> <part>"``) checked: the set loads and the
+    part is one of its tables or a column of its rows; returns (the set, the part).
+
+    Parameters
+    ----------
+    reference : str
+        ``"paper-table4 n5"`` (a column of the rows) or ``"paper-table3 car"`` (a table).
+    where : str
+        The referring file and key, for messages.
+    """
+    words = reference.split()
+    if len(words) != 2:
+        raise ParameterError(
+            f"{where} must be '<published set> <part>' (like 'paper-table4 n5'), got {reference!r}"
+        )
+    name, part = words
+    try:
+        document = load_published(name)
+    except ParameterError as error:
+        raise ParameterError(f"{where} = {reference!r}: {error}") from error
+    parts = [k for k in document if k != "meta"]
+    columns = {
+        field
+        for table in document.values()
+        if isinstance(table, list)
+        for row in table
+        if isinstance(row, dict)
+        for field in row
+    }
+    if part not in parts and part not in columns:
+        known = sorted(set(parts) | columns)
+        raise ParameterError(
+            f"{where} = {reference!r}: {name!r} has no table or column {part!r}"
+            f"{suggest(part, known)}"
+        )
+    return document, part

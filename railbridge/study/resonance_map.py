@@ -32,10 +32,10 @@ from .spec import (
     StudySpec,
     as_spec,
     get_values,
+    objective_column,
     study_spec,
 )
 from .sweep import SweepTable, sweep
-from .worst import objective_column
 
 __all__ = ["ResonanceMap", "excitation_frequency", "resonance_map"]
 

@@ -45,6 +45,7 @@ from ..arguments import choice, integer, suggest
 from ..errors import ParameterError
 from ..irregularities import shift_phases
 from ..parameters import Meta, build_table, coerce, read_toml, resolve, resolve_reference
+from ..quantities import ALL_HISTORIES, TABLE4
 from ..scenario import Scenario, load_scenario
 
 __all__ = [
@@ -94,6 +95,34 @@ SPEED_PATH = "conditions.speed"
 DEFAULT_QUANTITY = "vertical bending moment midspan"
 DEFAULT_MARKED = ("paper-n5", "paper-n8.7", "paper-n11.7")
 """The paper's three cases (Table 4), marked on a resonance map."""
+INTERACTION_FORCES = (
+    "bounce force",
+    "sway force",
+    "roll moment",
+    "pitch moment",
+    "yaw moment",
+)
+"""The condensed loads whose dominant frequencies the table holds (those of the first car)."""
+FORCE_UNITS = {
+    "bounce force": "N",
+    "sway force": "N",
+    "roll moment": "N m",
+    "pitch moment": "N m",
+    "yaw moment": "N m",
+}
+INTERACTION_SUFFIXES = (
+    "dominant frequency",
+    "amplitude",
+    "nearest car mode",
+    "nearest car mode frequency",
+    "nearest bridge mode",
+    "nearest bridge mode frequency",
+)
+"""The columns of each interaction force, ``"<force> <suffix>"``."""
+ACCELERATION_COLUMNS = ("carbody vertical acceleration", "deck vertical acceleration")
+"""The peak accelerations a table holds, ``"<name> max"``."""
+MAXIMUM_POINTS = 100_000
+"""The most scenarios a study may define (a range of 1e30 points is a mistake) [-]."""
 RANGE_TOLERANCE = 1e-9
 """Relative slack on ``stop`` of a ``{start, stop, step}`` range, so that stop itself is kept."""
 
@@ -465,15 +494,30 @@ class StudySpec:
 # --------------------------------------------------------------------------------------------
 
 
+def _finite(value: Any, where: str) -> float:
+    """A finite real number of a study file (a range's start, stop or step, a bound)."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise ParameterError(f"{where} must be a number, got {value!r}")
+    number = float(value)
+    if not math.isfinite(number):
+        raise ParameterError(f"{where} must be a finite number, got {value!r}")
+    return number
+
+
 def _values(raw: Any, where: str) -> tuple[Any, ...]:
     """A grid's values: a list, or ``{start, stop, number}`` (inclusive), or ``{start, stop,
-    step}`` (stop included when on the step)."""
+    step}`` (stop included when on the step); at most :data:`MAXIMUM_POINTS`, numbers finite."""
+    if isinstance(raw, np.ndarray):
+        raw = raw.tolist()
     if isinstance(raw, list | tuple):
         if not raw:
             raise ParameterError(f"{where} must list at least one value, got []")
+        if len(raw) > MAXIMUM_POINTS:
+            raise ParameterError(f"{where} lists {len(raw)} values, more than {MAXIMUM_POINTS} [-]")
+        for index, value in enumerate(raw):
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ParameterError(f"{where}[{index}] must be a finite number, got {value!r}")
         return tuple(raw)
-    if isinstance(raw, np.ndarray):
-        return tuple(raw.tolist())
     if not isinstance(raw, Mapping):
         raise ParameterError(
             f"{where} must be a list of values or {{start, stop, number}} or "
@@ -485,22 +529,83 @@ def _values(raw: Any, where: str) -> tuple[Any, ...]:
     for key in ("start", "stop"):
         if key not in raw:
             raise ParameterError(f"{where}: missing key {key!r}")
-    start, stop = float(raw["start"]), float(raw["stop"])
+    start = _finite(raw["start"], f"{where}.start")
+    stop = _finite(raw["stop"], f"{where}.stop")
     if ("number" in raw) == ("step" in raw):
         raise ParameterError(f"{where}: give exactly one of 'number' and 'step'")
     if "number" in raw:
         number = raw["number"]
-        if isinstance(number, bool) or not isinstance(number, int) or number < 1:
-            raise ParameterError(f"{where}: number must be an integer >= 1 [-], got {number!r}")
+        if (
+            isinstance(number, bool)
+            or not isinstance(number, int)
+            or not 1 <= number <= MAXIMUM_POINTS
+        ):
+            raise ParameterError(
+                f"{where}.number must be an integer from 1 to {MAXIMUM_POINTS} [-], got {number!r}"
+            )
         return tuple(float(v) for v in np.linspace(start, stop, number))
-    step = float(raw["step"])
+    step = _finite(raw["step"], f"{where}.step")
     if not step > 0 or not stop >= start:
         raise ParameterError(
             f"{where}: step must be > 0 and stop >= start, got step {step!r}, "
             f"start {start!r}, stop {stop!r}"
         )
-    count = int(math.floor((stop - start) / step * (1 + RANGE_TOLERANCE) + RANGE_TOLERANCE)) + 1
+    span = (stop - start) / step
+    if not span < MAXIMUM_POINTS:
+        raise ParameterError(
+            f"{where}: {{start = {start!r}, stop = {stop!r}, step = {step!r}}} gives "
+            f"{span:.3g} points, more than {MAXIMUM_POINTS} [-]"
+        )
+    count = int(math.floor(span * (1 + RANGE_TOLERANCE) + RANGE_TOLERANCE)) + 1
     return tuple(start + k * step for k in range(count))
+
+
+def _size(options: WorstSpec | ResonanceMapSpec) -> int:
+    """How many scenarios a search (at most) or a map runs."""
+    if isinstance(options, WorstSpec):
+        return (options.maxiter + 1) * options.popsize * len(options.bounds)
+    return (len(options.half_waves) + len(options.speeds)) * options.phases
+
+
+def _check_size(size: int, where: str) -> None:
+    if size > MAXIMUM_POINTS:
+        raise ParameterError(f"{where} defines {size} scenarios, more than {MAXIMUM_POINTS} [-]")
+
+
+def objective_column(options: WorstSpec | ResonanceMapSpec) -> str:
+    """The sweep-table column a search or a map reads (see :data:`MEASURES`)."""
+    if options.measure == "maximum":
+        return f"{options.quantity} max"
+    if options.measure == "amplification":
+        return f"{options.quantity} amplification"
+    return options.quantity
+
+
+def table_columns(scenario: Scenario) -> frozenset[str]:
+    """The value columns of a scenario's row in a sweep table, known before it runs
+    (:func:`railbridge.study.sweep.scenario_outputs` writes exactly these)."""
+    table4 = [q.name for q in TABLE4]
+    columns = {f"{q.name} max" for q in ALL_HISTORIES}
+    columns |= {f"{name} {part}" for name in table4 for part in ("largest", "smallest")}
+    columns |= {f"{name} amplification" for name in table4}
+    columns |= {f"{name} max" for name in ACCELERATION_COLUMNS}
+    columns |= {
+        f"undulation[{k}] frequency" for k in range(1, len(scenario.irregularities.undulations) + 1)
+    }
+    columns |= {
+        f"{force} {suffix}" for force in INTERACTION_FORCES for suffix in INTERACTION_SUFFIXES
+    }
+    return frozenset(columns)
+
+
+def _check_column(options: WorstSpec | ResonanceMapSpec, base: Scenario, where: str) -> None:
+    column = objective_column(options)
+    columns = table_columns(base)
+    if column not in columns:
+        raise ParameterError(
+            f"{where}.quantity {options.quantity!r} ({options.measure}): a sweep table has no "
+            f"column {column!r}{suggest(column, sorted(columns))}"
+        )
 
 
 def _check_paths(base: Scenario, paths: Iterable[str], where: str) -> None:
@@ -524,8 +629,8 @@ def _measure(value: Any, where: str) -> str:
     return str(choice(where, value, MEASURES))
 
 
-def _integer(value: Any, where: str, minimum: int) -> int:
-    return integer(where, value, minimum=minimum)
+def _integer(value: Any, where: str, minimum: int, maximum: int = MAXIMUM_POINTS) -> int:
+    return integer(where, value, minimum=minimum, maximum=maximum)
 
 
 def _worst(raw: Mapping[str, Any], base: Scenario, where: str) -> WorstSpec:
@@ -540,14 +645,20 @@ def _worst(raw: Mapping[str, Any], base: Scenario, where: str) -> WorstSpec:
             not isinstance(pair, list | tuple)
             or len(pair) != 2
             or not all(isinstance(v, int | float) and not isinstance(v, bool) for v in pair)
+            or not all(math.isfinite(float(v)) for v in pair)
             or not float(pair[0]) < float(pair[1])
         ):
             raise ParameterError(
-                f"{where}.bounds: {path!r} must be [lower, upper] with lower < upper, got {pair!r}"
+                f"{where}.bounds: {path!r} must be [lower, upper], finite numbers with "
+                f"lower < upper, got {pair!r}"
             )
         bounds[path] = (float(pair[0]), float(pair[1]))
     tolerance = table.get("tolerance", WorstSpec.tolerance)
-    if isinstance(tolerance, bool) or not isinstance(tolerance, int | float) or not tolerance > 0:
+    if (
+        isinstance(tolerance, bool)
+        or not isinstance(tolerance, int | float)
+        or not 0 < tolerance < math.inf
+    ):
         raise ParameterError(f"{where}.tolerance must be > 0 [-], got {tolerance!r}")
     polish = table.get("polish", WorstSpec.polish)
     if not isinstance(polish, bool):
@@ -558,7 +669,7 @@ def _worst(raw: Mapping[str, Any], base: Scenario, where: str) -> WorstSpec:
     quantity = table.get("quantity", DEFAULT_QUANTITY)
     if not isinstance(quantity, str):
         raise ParameterError(f"{where}.quantity must be a result name, got {quantity!r}")
-    return WorstSpec(
+    spec = WorstSpec(
         bounds=bounds,
         quantity=quantity,
         measure=_measure(table.get("measure", WorstSpec.measure), f"{where}.measure"),
@@ -569,6 +680,9 @@ def _worst(raw: Mapping[str, Any], base: Scenario, where: str) -> WorstSpec:
         tolerance=float(tolerance),
         polish=polish,
     )
+    _check_column(spec, base, where)
+    _check_size(_size(spec), where)
+    return spec
 
 
 def _resonance_map(raw: Mapping[str, Any], base: Scenario, where: str) -> ResonanceMapSpec:
@@ -583,7 +697,7 @@ def _resonance_map(raw: Mapping[str, Any], base: Scenario, where: str) -> Resona
     quantity = table.get("quantity", DEFAULT_QUANTITY)
     if not isinstance(quantity, str):
         raise ParameterError(f"{where}.quantity must be a result name, got {quantity!r}")
-    return ResonanceMapSpec(
+    spec = ResonanceMapSpec(
         half_waves=tuple(float(v) for v in _values(table["half_waves"], f"{where}.half_waves")),
         speeds=tuple(float(v) for v in _values(table["speeds"], f"{where}.speeds")),
         quantity=quantity,
@@ -591,6 +705,9 @@ def _resonance_map(raw: Mapping[str, Any], base: Scenario, where: str) -> Resona
         marked=tuple(marked),
         phases=_integer(table.get("phases", 1), f"{where}.phases", 1),
     )
+    _check_column(spec, base, where)
+    _check_size(_size(spec), where)
+    return spec
 
 
 def study_spec(
@@ -644,11 +761,22 @@ def study_spec(
     fixed_base = apply(scenario, fixed)
     grid_values = {p: _values(v, f"{where}: [grid] {p!r}") for p, v in dict(grid or {}).items()}
     _check_paths(fixed_base, grid_values, f"{where}: [grid]")
+    for number, entry in enumerate(entries, start=1):
+        if not isinstance(entry, Mapping):
+            raise ParameterError(f"{where}: [[list]] entry {number} must be a table")
     points = tuple(dict(e) for e in entries)
     for number, entry in enumerate(points, start=1):
-        if not isinstance(entry, dict):
-            raise ParameterError(f"{where}: [[list]] entry {number} must be a table")
         _check_paths(fixed_base, entry, f"{where}: [[list]] entry {number}")
+        for path, value in entry.items():
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ParameterError(
+                    f"{where}: [[list]] entry {number} {path!r} must be a finite number, "
+                    f"got {value!r}"
+                )
+    _check_size(
+        max(1, len(points)) * math.prod(len(v) for v in grid_values.values()),
+        f"{where}: [grid] and [[list]]",
+    )
     return StudySpec(
         meta=Meta(name=name, source=source),
         base=scenario,

@@ -20,6 +20,7 @@ import io
 import json
 import math
 import time as clock
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +28,8 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..budget import check_budget
+from ..errors import ParameterError, RailbridgeWarning
 from ..io import atomic_path, write_json, write_text
 from ..quantities import TABLE4, units_of
 from ..resonance import interaction_frequencies
@@ -35,7 +37,17 @@ from ..scenario import Scenario
 from ..version import __version__
 from .executors import open_pool
 from .progress import Progress, ProgressBar
-from .spec import ALIASES, PHASE_SHIFT_PATH, StudySpec, apply, as_spec, parse_path
+from .spec import (
+    ALIASES,
+    FORCE_UNITS,
+    INTERACTION_FORCES,
+    INTERACTION_SUFFIXES,
+    PHASE_SHIFT_PATH,
+    StudySpec,
+    apply,
+    as_spec,
+    parse_path,
+)
 from .store import ScenarioStore, scenario_key
 
 __all__ = [
@@ -47,21 +59,6 @@ __all__ = [
     "sweep",
 ]
 
-INTERACTION_FORCES = (
-    "bounce force",
-    "sway force",
-    "roll moment",
-    "pitch moment",
-    "yaw moment",
-)
-"""The condensed loads whose dominant frequencies the table holds (those of the first car)."""
-FORCE_UNITS = {
-    "bounce force": "N",
-    "sway force": "N",
-    "roll moment": "N m",
-    "pitch moment": "N m",
-    "yaw moment": "N m",
-}
 TABLE_NAME = "sweep"
 """Stem of the table files: ``sweep.csv``, ``sweep.npz``, ``sweep.json``."""
 ROW_FIELDS = ("index", "status", "error", "key")
@@ -147,13 +144,18 @@ def scenario_outputs(scenario_run: Any) -> tuple[dict[str, Any], dict[str, str]]
         if force not in INTERACTION_FORCES:
             continue
         car, bridge = row["nearest_car_mode"], row["nearest_bridge_mode"]
-        for suffix, value, unit in (
-            ("dominant frequency", row["dominant_hz"], "Hz"),
-            ("amplitude", row["amplitude"], FORCE_UNITS[force]),
-            ("nearest car mode", car["label"], ""),
-            ("nearest car mode frequency", car["frequency_hz"], "Hz"),
-            ("nearest bridge mode", bridge["label"], ""),
-            ("nearest bridge mode frequency", bridge["frequency_hz"], "Hz"),
+        for suffix, value, unit in zip(
+            INTERACTION_SUFFIXES,
+            (
+                row["dominant_hz"],
+                row["amplitude"],
+                car["label"],
+                car["frequency_hz"],
+                bridge["label"],
+                bridge["frequency_hz"],
+            ),
+            ("Hz", FORCE_UNITS[force], "", "Hz", "", "Hz"),
+            strict=True,
         ):
             values[f"{force} {suffix}"] = value
             units[f"{force} {suffix}"] = unit
@@ -508,14 +510,24 @@ def _plain_input(value: Any) -> Any:
 def build_scenarios(
     spec: StudySpec, points: Sequence[Mapping[str, Any]]
 ) -> list[Scenario | ParameterError]:
-    """The scenario of each point, or the :class:`ParameterError` that building it raised."""
+    """The scenario of each point, or the :class:`ParameterError` that building it, or its cost
+    (:func:`railbridge.budget.check_budget`), raised; the large points' warnings are given once,
+    with their number."""
     base = spec.fixed_base()
     scenarios: list[Scenario | ParameterError] = []
-    for point in points:
-        try:
-            scenarios.append(apply(base, point))
-        except ParameterError as error:
-            scenarios.append(error)
+    with warnings.catch_warnings(record=True) as large:
+        warnings.simplefilter("always", RailbridgeWarning)
+        for index, point in enumerate(points, start=1):
+            try:
+                scenario = apply(base, point)
+                check_budget(scenario, where=f"point {index} of {len(points)}")
+            except ParameterError as error:
+                scenarios.append(error)
+            else:
+                scenarios.append(scenario)
+    if large:
+        more = f" (and {len(large) - 1} more warnings)" if len(large) > 1 else ""
+        warnings.warn(f"{large[0].message}{more}", large[0].category, stacklevel=2)
     return scenarios
 
 

@@ -41,7 +41,7 @@ from ..resonance import passage_resonance
 from ..scenario import Scenario, load_scenario
 from .executors import open_pool
 from .progress import Progress, progress_sink
-from .spec import ALIASES, ResonanceMapSpec, StudySpec, WorstSpec, apply, as_spec
+from .spec import ALIASES, StudySpec, WorstSpec, apply, as_spec, objective_column
 from .store import MemoryStore, ScenarioStore, scenario_key
 from .sweep import evaluate, evaluate_scenarios
 
@@ -65,15 +65,6 @@ WORST_FILE = "worst.json"
 """The search's summary, in the output folder."""
 
 Objective = Callable[[Scenario], float]
-
-
-def objective_column(worst: WorstSpec | ResonanceMapSpec) -> str:
-    """The sweep-table column a search maximises (see :data:`~railbridge.study.spec.MEASURES`)."""
-    if worst.measure == "maximum":
-        return f"{worst.quantity} max"
-    if worst.measure == "amplification":
-        return f"{worst.quantity} amplification"
-    return worst.quantity
 
 
 def _force(worst: WorstSpec) -> str:

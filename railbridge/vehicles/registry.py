@@ -158,8 +158,10 @@ def load_vehicle(name_or_path: str | Path) -> VehicleType:
     path = resolve("vehicles", name_or_path)
     document = read_toml(path)
     if "type" not in document:
+        loose = [k for k in document if not isinstance(document[k], dict | list)]
+        hint = f" (is {loose[0]!r} meant?)" if loose else ""
         raise ParameterError(
-            f"{path}: missing top-level key 'type'; installed: {', '.join(vehicle_types())}"
+            f"{path}: missing top-level key 'type'{hint}; installed: {', '.join(vehicle_types())}"
         )
     cls = vehicle_type(document["type"], where=f"{path}: ")
     parameters = build_document(cls.parameters_class, document, path, skip=("type",))
