@@ -43,8 +43,10 @@ from .parameters import (
     resolve,
     resolve_reference,
 )
+from .vehicles.rigid_deck import check_notch_wheels
 from .vehicles.run_options import RunOptions
 from .vehicles.train import Train, load_train
+from .vehicles.train_run import check_notch_cars
 
 __all__ = [
     "BRIDGE_MODELS",
@@ -236,6 +238,19 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     names: ModelNames = values["models"]
     if values["meta"].reference is not None:
         published_part(values["meta"].reference, f"{path}: [meta] reference")
+    train = load_train(resolve_reference("trains", names.train, path, "[models] train"))
+    irregularities = load_irregularities(
+        resolve_reference("irregularities", names.irregularities, path, "[models] irregularities")
+    )
+    try:
+        # the notches name wheels and cars: the train's
+        check_notch_wheels(train.vehicle, irregularities)
+        check_notch_cars(train, irregularities)
+    except ParameterError as error:
+        raise ParameterError(
+            f"{path}: [models] irregularities {names.irregularities!r} on train "
+            f"{names.train!r}: {error}"
+        ) from error
     return Scenario(
         meta=values["meta"],
         names=names,
@@ -244,11 +259,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         passage=values["passage"],
         quasi_static=values["quasi_static"],
         bridge=load_bridge(resolve_reference("bridges", names.bridge, path, "[models] bridge")),
-        train=load_train(resolve_reference("trains", names.train, path, "[models] train")),
-        irregularities=load_irregularities(
-            resolve_reference(
-                "irregularities", names.irregularities, path, "[models] irregularities"
-            )
-        ),
+        train=train,
+        irregularities=irregularities,
         path=path,
     )

@@ -47,7 +47,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("output", "paper"),
     # 8
     ("study",),
-    # 9
+    # 9: the checks of the verification manual (they run the whole chain)
+    ("verification",),
+    # 10
     ("cli", ""),
 )
 """Each module's layer, by its name below ``railbridge`` (a package stands for all its modules;

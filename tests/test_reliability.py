@@ -385,6 +385,23 @@ def test_a_reference_to_published_results_is_checked_when_loaded(tmp_path):
         load_scenario(target)
 
 
+def test_a_notch_on_a_car_or_wheel_the_train_lacks_is_refused_when_loaded(tmp_path):
+    irregularities = models_directory() / "irregularities" / "paper-n5.toml"
+    scenario = models_directory() / "scenarios" / "paper-n5.toml"
+    for old, new, message in (
+        ("cars = []", "cars = [9]", r"names car 9, but the train has cars 1 to 8"),
+        ('wheels = ["axle 1 left"]', 'wheels = ["axle 5 left"]', r"names wheel 'axle 5 left'"),
+    ):
+        _copy_with(tmp_path, irregularities, old, new)
+        target = _copy_with(
+            tmp_path, scenario, 'irregularities = "paper-n5"', 'irregularities = "paper-n5"'
+        )
+        with pytest.raises(
+            ParameterError, match=rf"paper-n5.toml: \[models\] irregularities .*{message}"
+        ):
+            load_scenario(target)
+
+
 def test_a_published_row_with_a_bad_value_is_refused(tmp_path):
     table = models_directory() / "published" / "paper-table3.toml"
     target = _copy_with(tmp_path, table, "mode = 1\n", "mode = -1\n")

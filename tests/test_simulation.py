@@ -10,6 +10,7 @@ independent of Exudyn. Also: the input schedule sets a value only where it chang
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
 from railbridge.simulation import (
@@ -163,3 +164,38 @@ def test_rates_from_displacements_equal_exudyns():
     assert np.abs(velocity - v).max() < 1e-10 * np.abs(v).max()
     # 4 / h^2 times the displacements' round-off, summed over the run
     assert np.abs(acceleration - a).max() < 1e-7 * np.abs(a).max()
+
+
+def test_a_singular_system_fails_with_our_message_and_no_banner(capfd):
+    from railbridge.errors import SimulationError
+    from railbridge.simulation import new_system
+
+    system = new_system()
+    mbs = system.mbs
+    node = mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=1,
+            referenceCoordinates=[0.0],
+            initialCoordinates=[0.0],
+            initialCoordinates_t=[0.0],
+        )
+    )
+    # no mass, no stiffness: Newmark's matrix is zero
+    mbs.AddObject(
+        ObjectGenericODE2(
+            nodeNumbers=[node],
+            massMatrix=[[0.0]],
+            stiffnessMatrix=[[0.0]],
+            forceVector=[1.0],
+        )
+    )
+    with pytest.raises(SimulationError, match=r"a free mass failed: .*singular"):
+        solve_newmark(
+            mbs,
+            newmark_settings(STEP, 10, sparse=False),
+            time_step=STEP,
+            number_of_steps=10,
+            what="a free mass",
+        )
+    printed = capfd.readouterr()
+    assert "SOLVER FAILED" not in printed.out + printed.err

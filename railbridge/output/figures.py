@@ -20,6 +20,7 @@ from ..results import extreme_index
 
 __all__ = [
     "plot_amplification",
+    "plot_comparison",
     "plot_bridge_modes",
     "plot_envelopes",
     "plot_histories",
@@ -254,6 +255,47 @@ def plot_histories(
     if title:
         figure.suptitle(title, fontsize=10)
     _margins(figure, hspace=0.25)
+    return save_figure(figure, path)
+
+
+def plot_comparison(
+    curves: dict[str, tuple[np.ndarray, np.ndarray]],
+    path: str | Path,
+    *,
+    xlabel: str,
+    ylabel: str,
+    title: str = "",
+) -> Path:
+    """Curves of railbridge beside their references on one panel (the verification manual's
+    figures): each label to (x, y); railbridge's curves (labels starting with "railbridge" or
+    "FE") solid, the references dashed, each pair in one colour.
+
+    Parameters
+    ----------
+    curves : dict
+        Label to (x, y), in the units of the labels.
+    path : str or Path
+        PNG file to write.
+    xlabel, ylabel, title : str
+    """
+    figure = Figure(figsize=(8.0, 3.6))
+    axis = figure.subplots()
+    for index, (label, (x, y)) in enumerate(curves.items()):
+        ours = label.startswith("railbridge") or label.startswith("FE")
+        axis.plot(
+            x,
+            y,
+            lw=1.0 if ours else 1.6,
+            ls="-" if ours else "--",
+            color=f"C{index // 2}",
+            label=label,
+        )
+    axis.set_xlabel(xlabel)
+    axis.set_ylabel(ylabel)
+    axis.legend(fontsize=7, ncol=2)
+    if title:
+        axis.set_title(title, fontsize=10)
+    _margins(figure)
     return save_figure(figure, path)
 
 

@@ -21,7 +21,13 @@ from ..errors import ParameterError
 from .rigid_deck import RunOptions, VehicleRun, run_on_rigid_deck
 from .train import Train
 
-__all__ = ["TrainRun", "distinct_runs", "run_extent", "run_train"]
+__all__ = [
+    "TrainRun",
+    "check_notch_cars",
+    "distinct_runs",
+    "run_extent",
+    "run_train",
+]
 
 POSITION_MARGIN = 1.0
 """Track run before the first wheel reaches the span and after the last leaves it [m]."""
@@ -113,6 +119,22 @@ EXTENTS = ("wheels", "centre")
 centre of gravity is."""
 
 
+def check_notch_cars(train: Train, irregularities: Any) -> None:
+    """Every car a notch names must be one of the train's.
+
+    Raises
+    ------
+    ParameterError
+    """
+    for index, notch in enumerate(irregularities.notches, start=1):
+        for car in notch.cars:
+            if not 1 <= car <= train.number_of_cars:
+                raise ParameterError(
+                    f"notch[{index}] names car {car}, but the train has cars 1 to "
+                    f"{train.number_of_cars}"
+                )
+
+
 def run_extent(
     train: Train, irregularities: Any, *, span_length: float, extent: str = "wheels"
 ) -> tuple[float, float]:
@@ -185,13 +207,7 @@ def run_train(
     speed = number("speed", speed, "m/s", "positive")
     number("span_length", span_length, "m", "positive")
     choice("extent", extent, EXTENTS)
-    for index, notch in enumerate(irregularities.notches, start=1):
-        for car in notch.cars:
-            if not 1 <= car <= train.number_of_cars:
-                raise ParameterError(
-                    f"notch[{index}] names car {car}, but the train has cars 1 to "
-                    f"{train.number_of_cars}"
-                )
+    check_notch_cars(train, irregularities)
     vehicle = train.vehicle
     start, end = run_extent(train, irregularities, span_length=span_length, extent=extent)
     wheels = tuple(w.name for w in vehicle.wheels())

@@ -1,0 +1,612 @@
+"""The verification manual's checks: railbridge against references independent of it.
+
+Each check computes a number with railbridge and compares it with one it does not compute: a
+closed form (Blevins' frequencies, the statics of a beam, Frýba's moving-force series), a
+published table (the paper's Tables 3 and 4), or a second method (an independent linear model in
+numpy, the modal bridge against the finite-element one, the fast car run against the fine-step
+reference). ``scripts/verification.py`` runs them all and writes ``docs/VERIFICATION.md`` with
+each number, its tolerance and whether it passes; the tests in ``tests/`` assert the same
+comparisons one by one.
+
+The tolerances are the issues' targets (stated with each check), never fitted to the results.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .analysis import run_scenario
+from .bridge import bridge_rayleigh, exudyn_beam_modes, rayleigh_damping_ratio, solve_static
+from .bridge.beam import BeamModel, beam_model
+from .bridge.modes import beam_modes
+from .bridge.moving_loads import MovingLoads
+from .bridge.parameters import Bridge, load_bridge
+from .bridge.passage import solve_passage
+from .closed_form import (
+    bending_frequency,
+    midspan_deflection_point_load,
+    moving_force_deflection,
+    torsional_frequency,
+)
+from .constants import STANDARD_GRAVITY
+from .irregularities import IrregularitySet, Undulation
+from .output.report import published_column
+from .paper.table3 import compare_table3
+from .parameters import Meta
+from .quantities import TABLE4
+from .scenario import load_scenario
+from .study.spec import apply
+from .vehicles import RunOptions, run_on_rigid_deck
+from .vehicles.assembly import static_wheel_loads
+from .vehicles.linear import linear_vehicle
+from .vehicles.modes import vehicle_modes
+from .vehicles.registry import load_vehicle
+from .vehicles.train_run import run_train
+
+__all__ = ["Check", "Section", "SECTIONS", "run_sections"]
+
+
+@dataclass(frozen=True)
+class Check:
+    """One comparison.
+
+    Parameters
+    ----------
+    name : str
+        What is compared.
+    measured, expected : float
+        railbridge's number and the reference's [unit].
+    unit : str
+    error : float
+        The compared measure (see ``measure``).
+    tolerance : float
+        The largest ``error`` that passes.
+    measure : str
+        How ``error`` is taken: ``"relative"`` |measured - expected| / |expected|,
+        ``"of peak"`` the largest difference over a history relative to the reference's peak,
+        ``"order"`` |observed order - expected order|.
+    known : str
+        For a difference found, explained and kept (the tests mark it an expected failure): why.
+        Such a check still fails its tolerance; the manual says so, with the reason.
+    """
+
+    name: str
+    measured: float
+    expected: float
+    unit: str
+    error: float
+    tolerance: float
+    measure: str = "relative"
+    known: str = ""
+
+    @property
+    def passed(self) -> bool:
+        return bool(self.error <= self.tolerance)
+
+    @property
+    def status(self) -> str:
+        """``"pass"``, ``"known difference"`` (failing, explained) or ``"FAIL"``."""
+        if self.passed:
+            return "pass"
+        return "known difference" if self.known else "FAIL"
+
+
+@dataclass(frozen=True)
+class Section:
+    """A group of checks against one reference.
+
+    Parameters
+    ----------
+    title : str
+    reference : str
+        The independent reference, with its source.
+    run : callable
+        Computes the checks, and the figure's curves (label to (x, y)) when it has one.
+    tolerance_note : str
+        Where the tolerance comes from.
+    figure : str or None
+        Axis labels of the figure, "x label|y label".
+    """
+
+    title: str
+    reference: str
+    run: Callable[[], tuple[list[Check], dict[str, tuple[np.ndarray, np.ndarray]]]]
+    tolerance_note: str
+    figure: str | None = None
+    checks: list[Check] = field(default_factory=list)
+
+
+def _relative(name: str, measured: float, expected: float, unit: str, tolerance: float) -> Check:
+    error = abs(measured - expected) / abs(expected)
+    return Check(name, float(measured), float(expected), unit, float(error), tolerance)
+
+
+def _of_peak(name: str, history: np.ndarray, reference: np.ndarray, unit: str, tol: float) -> Check:
+    peak = float(np.max(np.abs(reference)))
+    index = int(np.argmax(np.abs(reference)))
+    error = float(np.max(np.abs(np.asarray(history) - np.asarray(reference))) / peak)
+    return Check(name, float(history[index]), float(reference[index]), unit, error, tol, "of peak")
+
+
+def _paper_bridge() -> tuple[Bridge, BeamModel]:
+    bridge = load_bridge("box-girder-36m")
+    return bridge, beam_model(bridge)
+
+
+# --------------------------------------------------------------------------------------------
+# The deck against closed forms
+# --------------------------------------------------------------------------------------------
+
+FREQUENCY_TOLERANCE = 5e-3
+"""Beam frequencies against the closed forms (issue 2's 0.5 %)."""
+STATIC_TOLERANCE = 5e-3
+"""Statics against the closed forms (issue 2's 0.5 %)."""
+POINT_LOAD = 1.0e6
+"""Mid-span point load of the static check [N]."""
+
+
+def _beam_checks() -> tuple[list[Check], dict]:
+    bridge, model = _paper_bridge()
+    span = bridge.geometry.span_length
+    material, section = bridge.material, bridge.section
+    vertical = material.elastic_modulus * section.vertical_bending_inertia
+    lateral = material.elastic_modulus * section.lateral_bending_inertia
+    torsion = material.shear_modulus * section.torsion_constant
+    checks = []
+    for solver, modes in (
+        ("numpy", beam_modes(model, 20)),
+        ("Exudyn", exudyn_beam_modes(model, 20)),
+    ):
+        for name, expected in (
+            ("vertical bending 1", bending_frequency(1, span, vertical, section.mass_per_length)),
+            ("vertical bending 2", bending_frequency(2, span, vertical, section.mass_per_length)),
+            ("vertical bending 3", bending_frequency(3, span, vertical, section.mass_per_length)),
+            ("lateral bending 1", bending_frequency(1, span, lateral, section.mass_per_length)),
+            ("lateral bending 2", bending_frequency(2, span, lateral, section.mass_per_length)),
+            ("torsion 1", torsional_frequency(1, span, torsion, section.torsional_mass_inertia)),
+            ("torsion 2", torsional_frequency(2, span, torsion, section.torsional_mass_inertia)),
+        ):
+            checks.append(
+                _relative(
+                    f"{name} ({solver} eigen-solver)",
+                    modes.frequency(name),
+                    expected,
+                    "Hz",
+                    FREQUENCY_TOLERANCE,
+                )
+            )
+    loads = np.zeros(model.number_of_dofs)
+    midspan = model.number_of_nodes // 2 + 1
+    loads[model.dof(midspan, "uz")] = -POINT_LOAD
+    solution = solve_static(model, loads)
+    checks.append(
+        _relative(
+            "mid-span deflection under a point load, P L^3 / 48 E I",
+            solution.displacement[model.dof(midspan, "uz")],
+            midspan_deflection_point_load(-POINT_LOAD, span, vertical),
+            "m",
+            STATIC_TOLERANCE,
+        )
+    )
+    weight = solve_static(model, gravity=STANDARD_GRAVITY)
+    half = section.mass_per_length * STANDARD_GRAVITY * span / 2
+    for end in ("start", "end"):
+        checks.append(
+            _relative(
+                f"self-weight reaction at the {end}, m g L / 2",
+                weight.reactions[f"{end} uz"],
+                half,
+                "N",
+                STATIC_TOLERANCE,
+            )
+        )
+    return checks, {}
+
+
+# --------------------------------------------------------------------------------------------
+# The passage against Frýba's series
+# --------------------------------------------------------------------------------------------
+
+FORCE = 597.1e3
+"""The paper's car weight as one force [N]."""
+FRYBA_STEP = 1e-3
+"""Time step of the moving-force runs [s]."""
+FRYBA_MODES = 40
+"""Terms of Frýba's series (they fall as j^-4)."""
+FRYBA_TOLERANCE = 0.01
+"""Mid-span deflection history against Frýba's series, relative to its peak (issue 4's 1 %)."""
+FREE_VIBRATION = 0.5
+"""Time followed after the force has left the span [s]."""
+ORDER_TOLERANCE = 0.2
+"""Newmark's average acceleration is second order: the observed order within 2 +- 0.2."""
+
+
+def _crossing(
+    model: BeamModel, bridge: Bridge, speed: float, step: float, damped: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    span = bridge.geometry.span_length
+    time = np.arange(0.0, span / speed + FREE_VIBRATION + step / 2, step)
+    moving = MovingLoads.constant_forces(time, speed, [0.0], [FORCE])
+    damping = bridge_rayleigh(bridge) if damped else None
+    response = solve_passage(model, moving, step, damping=damping)
+    deflection = response.history(model.number_of_nodes // 2 + 1, "uz")
+    stiffness = bridge.material.elastic_modulus * bridge.section.vertical_bending_inertia
+    mass = bridge.section.mass_per_length
+    ratio: float | np.ndarray = 0.0
+    if damped:
+        first = bending_frequency(1, span, stiffness, mass)
+        ratio = rayleigh_damping_ratio(*damping, first * np.arange(1, FRYBA_MODES + 1) ** 2)
+    reference = moving_force_deflection(
+        span / 2, time, -FORCE, speed, span, stiffness, mass, ratio, FRYBA_MODES
+    )
+    return time, deflection, reference
+
+
+def _fryba_checks() -> tuple[list[Check], dict]:
+    bridge, model = _paper_bridge()
+    checks, curves = [], {}
+    for speed in (20.0, 80.0, 130.0):
+        for damped in (False, True):
+            time, deflection, reference = _crossing(model, bridge, speed, FRYBA_STEP, damped)
+            label = f"{speed:.0f} m/s, {'Rayleigh damping' if damped else 'undamped'}"
+            checks.append(
+                _of_peak(
+                    f"mid-span deflection, {label}", deflection, reference, "m", FRYBA_TOLERANCE
+                )
+            )
+            if damped:
+                curves[f"railbridge {speed:.0f} m/s"] = (time * speed, deflection * 1e3)
+                curves[f"Fryba {speed:.0f} m/s"] = (time * speed, reference * 1e3)
+    errors = []
+    for step in (2e-3, 1e-3):
+        _, deflection, reference = _crossing(model, bridge, 80.0, step, True)
+        errors.append(np.max(np.abs(deflection - reference)) / np.max(np.abs(reference)))
+    order = math.log2(errors[0] / errors[1])
+    checks.append(
+        Check(
+            "Newmark's convergence order (80 m/s, damped, 2 ms and 1 ms)",
+            order,
+            2.0,
+            "-",
+            abs(order - 2.0),
+            ORDER_TOLERANCE,
+            "order",
+        )
+    )
+    return checks, curves
+
+
+# --------------------------------------------------------------------------------------------
+# The car: Table 3, its statics, its frequency response
+# --------------------------------------------------------------------------------------------
+
+TABLE3_CAR_TOLERANCE = 0.01
+"""The car's frequencies against Table 3 (issue 2's 1 %)."""
+TABLE3_BRIDGE_TOLERANCES = {"vertical bending 1": 0.01, "torsion 1": 0.02}
+"""The beam's modes that the paper's shell model also has, against Table 3 (issue 2)."""
+WHEEL_LOAD_TOLERANCE = 1e-9
+"""Each of the eight wheels carries an eighth of the weight (the car is symmetric)."""
+RESPONSE_TOLERANCE = 0.01
+"""The Exudyn car's steady state against its linear model's frequency response (issue 3)."""
+RESPONSE_SPEED = 20.0
+RESPONSE_AMPLITUDE = 1e-3
+RESPONSE_STEP = 2e-3
+RESPONSE_RECORDED = 100.0
+RESPONSE_RUN_IN = 7.0
+"""Run-in, in time constants of the slowest-decaying mode of the car."""
+
+
+def _table3_checks() -> tuple[list[Check], dict]:
+    car = load_vehicle("xia-passenger-car")
+    _, model = _paper_bridge()
+    comparison = compare_table3(
+        vehicle_modes(car, gravity=STANDARD_GRAVITY), exudyn_beam_modes(model, 10)
+    )
+    checks = [
+        _relative(
+            f"car mode {row['mode']}: {row['paper_label']}",
+            row["model_hz"],
+            row["paper_hz"],
+            "Hz",
+            TABLE3_CAR_TOLERANCE,
+        )
+        for row in comparison["car"]
+    ]
+    for row in comparison["bridge"]:
+        if row["paper_hz"] is not None and row["name"] in TABLE3_BRIDGE_TOLERANCES:
+            checks.append(
+                _relative(
+                    f"bridge {row['name']} (the paper's mode {row['paper_mode']})",
+                    row["model_hz"],
+                    row["paper_hz"],
+                    "Hz",
+                    TABLE3_BRIDGE_TOLERANCES[row["name"]],
+                )
+            )
+    return checks, {}
+
+
+def _slowest_decay(linear) -> float:
+    n = len(linear.dofs)
+    state = np.block(
+        [
+            [np.zeros((n, n)), np.eye(n)],
+            [
+                -np.linalg.solve(linear.mass, linear.stiffness),
+                -np.linalg.solve(linear.mass, linear.damping),
+            ],
+        ]
+    )
+    return float(np.max(-1.0 / np.linalg.eigvals(state).real))
+
+
+def _phasor(time: np.ndarray, signal: np.ndarray, frequency: float) -> complex:
+    w = 2 * np.pi * frequency
+    basis = np.column_stack([np.ones_like(time), np.cos(w * time), np.sin(w * time)])
+    (_, cosine, sine), *_ = np.linalg.lstsq(basis, signal, rcond=None)
+    return complex(sine, cosine)
+
+
+def _response_checks() -> tuple[list[Check], dict]:
+    car = load_vehicle("xia-passenger-car")
+    linear = linear_vehicle(car)
+    run_in = RESPONSE_RUN_IN * _slowest_decay(linear) * RESPONSE_SPEED
+    wheels = car.wheels()
+    weight = car.total_mass * STANDARD_GRAVITY
+    checks = [
+        _relative(
+            f"static load of wheel {name}, W / 8", load, weight / 8, "N", WHEEL_LOAD_TOLERANCE
+        )
+        for name, load in static_wheel_loads(car, gravity=STANDARD_GRAVITY).items()
+    ]
+    cases = (
+        ("vertical", 0.0, "bounce force", 0, 1.334),
+        ("lateral", 0.0, "sway force", 1, 1.23),
+        ("vertical", math.pi, "roll moment", 2, 0.645),
+    )
+    for direction, right_phase, label, column, frequency in cases:
+        wavelength = RESPONSE_SPEED / frequency
+        irregularity = IrregularitySet(
+            meta=Meta("verification", "a harmonic undulation"),
+            undulations=tuple(
+                Undulation(
+                    rail=rail,
+                    direction=direction,
+                    amplitude=RESPONSE_AMPLITUDE,
+                    length=wavelength / 2.0,
+                    half_waves=1.0,
+                    phase=phase,
+                )
+                for rail, phase in (("left", 0.0), ("right", right_phase))
+            ),
+            notches=(),
+        )
+        run = run_on_rigid_deck(
+            car,
+            irregularity,
+            speed=RESPONSE_SPEED,
+            start=0.0,
+            end=RESPONSE_RECORDED,
+            gravity=STANDARD_GRAVITY,
+            options=RunOptions(run_in=run_in, initial_state="rest", time_step=RESPONSE_STEP),
+        )
+        simulated = _phasor(run.time, run.condensed_loads()[:, column], frequency)
+        inputs = np.zeros(len(linear.inputs), dtype=complex)
+        by_name = {w.name: w for w in wheels}
+        for i, (name, axis) in enumerate(linear.inputs):
+            wheel = by_name[name]
+            x = run.position[0] + wheel.position[0]
+            for u in irregularity.undulations:
+                if u.rail == wheel.rail and (u.direction == "lateral") == (axis == "y"):
+                    inputs[i] += u.amplitude * np.exp(1j * (2 * np.pi * x / u.wavelength + u.phase))
+        contact = linear.frequency_response(frequency, inputs)["contact"]
+        fz = -np.array([contact[linear.inputs.index((w.name, "z"))] for w in wheels])
+        fy = -np.array([contact[linear.inputs.index((w.name, "y"))] for w in wheels])
+        arm = np.array([w.position for w in wheels]) - np.asarray(car.centre_of_gravity)
+        expected = (fz.sum(), fy.sum(), (fz * arm[:, 1] - fy * arm[:, 2]).sum())[column]
+        checks.append(
+            Check(
+                f"{label} at {frequency} Hz: complex amplitude",
+                abs(simulated),
+                abs(expected),
+                "N" if column < 2 else "N m",
+                abs(simulated - expected) / abs(expected),
+                RESPONSE_TOLERANCE,
+            )
+        )
+    return checks, {}
+
+
+# --------------------------------------------------------------------------------------------
+# The paper's Table 4, and the second methods of the chain
+# --------------------------------------------------------------------------------------------
+
+REACTION_TOLERANCE = 0.03
+"""Vertical reactions of the n = 5 case against Table 4 (issue 4's 3 %; the other dynamic rows
+depend on the paper's unstated irregularity amplitudes)."""
+MODAL_TOLERANCE = 0.005
+"""The modal bridge against the FE bridge, Table 4 histories relative to their peaks (issue 10's
+0.5 %)."""
+CAR_RUN_TOLERANCE = 0.005
+"""The fast car run against the 0.25 ms fixed-step reference, contact forces relative to their
+peak (issue 10's 0.5 %)."""
+
+
+def _chain_checks() -> tuple[list[Check], dict]:
+    scenario = load_scenario("paper-n5")
+    fe = run_scenario(scenario, envelopes=False)
+    paper = published_column(scenario.meta.reference)
+    checks = [
+        _relative(
+            f"Table 4 n = 5: {name}",
+            fe.result.maximum(name).value,
+            paper[name],
+            "N",
+            REACTION_TOLERANCE,
+        )
+        for name in ("Z reaction node 1", "Z reaction node 2")
+    ]
+    modal = run_scenario(apply(scenario, {"passage.bridge_model": "modal"}), envelopes=False)
+    curves = {}
+    for quantity in TABLE4:
+        name = quantity.name
+        reference = fe.result.histories[name]
+        checks.append(
+            _of_peak(
+                f"modal against FE bridge: {name}",
+                modal.result.histories[name],
+                reference,
+                fe.result.units[name],
+                MODAL_TOLERANCE,
+            )
+        )
+        if name == "vertical bending moment midspan":
+            curves["FE bridge"] = (fe.result.time, reference / 1e3)
+            curves["modal bridge"] = (modal.result.time, modal.result.histories[name] / 1e3)
+    options = scenario.vehicle_run
+    arguments = dict(
+        speed=scenario.conditions.speed,
+        span_length=scenario.bridge.geometry.span_length,
+        gravity=scenario.conditions.gravity,
+    )
+    fast = run_train(scenario.train, scenario.irregularities, options=options, **arguments)
+    reference_options = dataclasses.replace(options, stepping="fixed", rail_input="table")
+    reference = run_train(
+        scenario.train, scenario.irregularities, options=reference_options, **arguments
+    )
+    for run, ref in zip(fast.runs, reference.runs, strict=True):
+        for kind in ("vertical_force", "lateral_force"):
+            worst = max(
+                (
+                    _of_peak(
+                        f"fast car run against the 0.25 ms reference: {kind.replace('_', ' ')} "
+                        f"of wheel {wheel} (the worst wheel)",
+                        np.interp(ref.time, run.time, getattr(run, kind)[:, column]),
+                        getattr(ref, kind)[:, column],
+                        "N",
+                        CAR_RUN_TOLERANCE,
+                    )
+                    for column, wheel in enumerate(ref.wheel_names)
+                ),
+                key=lambda check: check.error,
+            )
+            checks.append(worst)
+    return checks, curves
+
+
+QUASI_STATIC_TOLERANCE = 0.01
+"""The quasi-static column of Table 4 (issue 5's 1 %)."""
+QUASI_STATIC_BY_MAGNITUDE = (
+    "horizontal bending moment midspan",
+    "Y reaction node 1",
+    "Y reaction node 2",
+)
+"""Rows compared by magnitude: the nosing force acts either way, and the paper's signs of these
+rows fit no single direction (tests/test_published_table4_quasistatic.py)."""
+QUASI_STATIC_KNOWN = {
+    "vertical displacement midspan": (
+        "the paper's named position (cars at 29.5 m and 7.0 m) gives 29.16 + 9.81 mm in "
+        "Euler-Bernoulli statics; its -38.35 mm is what one car over mid-span gives (38.31 mm), "
+        "while the statically determinate rows match to 0.01 %"
+    )
+}
+"""Differences found and explained (the test marks the row an expected failure)."""
+
+
+def _quasi_static_checks() -> tuple[list[Check], dict]:
+    from .parameters import load_published
+
+    scenario = load_scenario("paper-n5")
+    extremes = run_scenario(scenario, envelopes=False).assessment.quasi_static.extremes
+    rows = load_published("paper-table4", required={"row": {"result": str}})["row"]
+    checks = []
+    for row in rows:
+        name, expected = row["result"], float(row["quasi_static"])
+        measured = extremes[name].value
+        if name in QUASI_STATIC_BY_MAGNITUDE:
+            measured, expected = abs(measured), abs(expected)
+        check = _relative(
+            f"Table 4 quasi-static: {name}"
+            + (" (magnitude)" if name in QUASI_STATIC_BY_MAGNITUDE else ""),
+            measured,
+            expected,
+            row["unit"],
+            QUASI_STATIC_TOLERANCE,
+        )
+        checks.append(dataclasses.replace(check, known=QUASI_STATIC_KNOWN.get(name, "")))
+    return checks, {}
+
+
+SECTIONS: tuple[Section, ...] = (
+    Section(
+        "The deck against closed forms",
+        "Blevins, Formulas for Natural Frequency and Mode Shape, 1979, tables 8-1a and 8-19 "
+        "(pinned-pinned bending, torsion held at both ends); Timoshenko and Gere, Mechanics of "
+        "Materials, 1972, appendix G (P L^3 / 48 E I); statics (m g L / 2). The paper's 36 m "
+        "box girder as 72 Euler-Bernoulli elements, both eigen-solvers.",
+        _beam_checks,
+        "issue 2: 0.5 % on frequencies and statics",
+    ),
+    Section(
+        "The passage against Frýba's series",
+        "Frýba, Vibration of Solids and Structures under Moving Loads, 3rd ed., 1999, chapter 1: "
+        "a constant force (the paper's car weight, 597.1 kN) crossing the simply supported "
+        "span, 40 terms, Rayleigh damping per mode where damped; 1 ms steps.",
+        _fryba_checks,
+        "issue 4: 1 % of the peak over the whole history; Newmark's order 2",
+        figure="position of the force [m]|mid-span deflection [mm]",
+    ),
+    Section(
+        "The car and the deck against the paper's Table 3",
+        "Table 3 of the paper (shared/paper/TABLES.md); the bridge's shell-model modes that a "
+        "beam has (first vertical bending, first torsion).",
+        _table3_checks,
+        "issue 2: 1 % on the car; 1 % bending, 2 % torsion on the bridge",
+    ),
+    Section(
+        "The car against its linear model",
+        "The car's linear model assembled in numpy from the same declarations "
+        "(railbridge.vehicles.linear, no Exudyn): its steady-state frequency response to a 1 mm "
+        "harmonic rail undulation at 20 m/s, against the Exudyn run's fitted steady state; the "
+        "static wheel loads against W / 8.",
+        _response_checks,
+        "issue 3: 1 % on the complex amplitude",
+    ),
+    Section(
+        "The chain: Table 4 and the second methods",
+        "Table 4 of the paper (n = 5, the vertical reactions, which the unknown irregularity "
+        "amplitudes hardly change); the modal bridge (modes to 700 Hz and the static correction) "
+        "against the 438-DOF FE bridge on the same loads; the fast car run (variable step, "
+        "symbolic rails) against the 0.25 ms fixed-step run.",
+        _chain_checks,
+        "issue 4: 3 % on the reactions; issue 10: 0.5 % of the peak",
+        figure="time [s]|vertical bending moment at mid-span [kN m]",
+    ),
+    Section(
+        "The quasi-static design against Table 4",
+        "Table 4 of the paper, its quasi-static column: the former NBR 7187 impact coefficient "
+        "1.321 on the vertical loads, a lateral force of 20 % of the heaviest axle per car at the "
+        "top of the rail, the deck's own weight, g = 10 m/s^2 (the paper's n = 5 scenario file "
+        "states each reading).",
+        _quasi_static_checks,
+        "issue 5: 1 %",
+    ),
+)
+"""The manual's sections, in order."""
+
+
+def run_sections(
+    sections: tuple[Section, ...] = SECTIONS, progress: Callable[[str], None] = lambda m: None
+) -> list[tuple[Section, list[Check], dict]]:
+    """Run every section's checks: (section, checks, curves) each."""
+    out = []
+    for section in sections:
+        progress(section.title)
+        checks, curves = section.run()
+        out.append((section, checks, curves))
+    return out
