@@ -48,7 +48,16 @@ from .vehicles.modes import vehicle_modes
 from .vehicles.registry import load_vehicle
 from .vehicles.train_run import run_train
 
-__all__ = ["Check", "Section", "SECTIONS", "run_sections"]
+__all__ = [
+    "SECTIONS",
+    "Check",
+    "Section",
+    "fitted_phasor",
+    "harmonic_rails",
+    "response_loads",
+    "run_sections",
+    "slowest_decay_time",
+]
 
 
 @dataclass(frozen=True)
@@ -331,7 +340,30 @@ def _table3_checks() -> tuple[list[Check], dict]:
     return checks, {}
 
 
-def _slowest_decay(linear) -> float:
+def harmonic_rails(
+    direction: str, wavelength: float, right_phase: float, amplitude: float = RESPONSE_AMPLITUDE
+) -> IrregularitySet:
+    """One harmonic undulation on both rails, the right one shifted by ``right_phase`` [rad]."""
+    return IrregularitySet(
+        meta=Meta("verification", "a harmonic undulation"),
+        undulations=tuple(
+            Undulation(
+                rail=rail,
+                direction=direction,
+                amplitude=amplitude,
+                length=wavelength / 2.0,
+                half_waves=1.0,
+                phase=phase,
+            )
+            for rail, phase in (("left", 0.0), ("right", right_phase))
+        ),
+        notches=(),
+    )
+
+
+def slowest_decay_time(vehicle) -> float:
+    """The longest modal time constant 1 / (zeta w) of a vehicle's linear model [s]."""
+    linear = linear_vehicle(vehicle)
     n = len(linear.dofs)
     state = np.block(
         [
@@ -345,18 +377,47 @@ def _slowest_decay(linear) -> float:
     return float(np.max(-1.0 / np.linalg.eigvals(state).real))
 
 
-def _phasor(time: np.ndarray, signal: np.ndarray, frequency: float) -> complex:
+def fitted_phasor(time: np.ndarray, signal: np.ndarray, frequency: float) -> complex:
+    """Complex amplitude F of signal = c0 + Im(F exp(i w t)), by least squares."""
     w = 2 * np.pi * frequency
     basis = np.column_stack([np.ones_like(time), np.cos(w * time), np.sin(w * time)])
     (_, cosine, sine), *_ = np.linalg.lstsq(basis, signal, rcond=None)
     return complex(sine, cosine)
 
 
+def response_loads(
+    vehicle, irregularity: IrregularitySet, frequency: float, start: float, sampling: str
+) -> np.ndarray:
+    """The condensed loads' phasors (bounce, sway, roll, pitch, yaw) from the linear model's
+    frequency response, the car's centre at ``start`` [m] at t = 0 [N, N m]."""
+    linear = linear_vehicle(vehicle)
+    wheels = vehicle.wheels()
+    by_name = {w.name: w for w in wheels}
+    inputs = np.zeros(len(linear.inputs), dtype=complex)
+    for i, (name, axis) in enumerate(linear.inputs):
+        wheel = by_name[name]
+        x = start + (wheel.position[0] if sampling == "wheel" else 0.0)
+        for u in irregularity.undulations:
+            if u.rail == wheel.rail and (u.direction == "lateral") == (axis == "y"):
+                inputs[i] += u.amplitude * np.exp(1j * (2 * np.pi * x / u.wavelength + u.phase))
+    contact = linear.frequency_response(frequency, inputs)["contact"]
+    fz = -np.array([contact[linear.inputs.index((w.name, "z"))] for w in wheels])  # on the track
+    fy = -np.array([contact[linear.inputs.index((w.name, "y"))] for w in wheels])
+    arm = np.array([w.position for w in wheels]) - np.asarray(vehicle.centre_of_gravity)
+    return np.array(
+        [
+            fz.sum(),
+            fy.sum(),
+            (fz * arm[:, 1] - fy * arm[:, 2]).sum(),
+            -(fz * arm[:, 0]).sum(),
+            (fy * arm[:, 0]).sum(),
+        ]
+    )
+
+
 def _response_checks() -> tuple[list[Check], dict]:
     car = load_vehicle("xia-passenger-car")
-    linear = linear_vehicle(car)
-    run_in = RESPONSE_RUN_IN * _slowest_decay(linear) * RESPONSE_SPEED
-    wheels = car.wheels()
+    run_in = RESPONSE_RUN_IN * slowest_decay_time(car) * RESPONSE_SPEED
     weight = car.total_mass * STANDARD_GRAVITY
     checks = [
         _relative(
@@ -370,22 +431,7 @@ def _response_checks() -> tuple[list[Check], dict]:
         ("vertical", math.pi, "roll moment", 2, 0.645),
     )
     for direction, right_phase, label, column, frequency in cases:
-        wavelength = RESPONSE_SPEED / frequency
-        irregularity = IrregularitySet(
-            meta=Meta("verification", "a harmonic undulation"),
-            undulations=tuple(
-                Undulation(
-                    rail=rail,
-                    direction=direction,
-                    amplitude=RESPONSE_AMPLITUDE,
-                    length=wavelength / 2.0,
-                    half_waves=1.0,
-                    phase=phase,
-                )
-                for rail, phase in (("left", 0.0), ("right", right_phase))
-            ),
-            notches=(),
-        )
+        irregularity = harmonic_rails(direction, RESPONSE_SPEED / frequency, right_phase)
         run = run_on_rigid_deck(
             car,
             irregularity,
@@ -395,20 +441,8 @@ def _response_checks() -> tuple[list[Check], dict]:
             gravity=STANDARD_GRAVITY,
             options=RunOptions(run_in=run_in, initial_state="rest", time_step=RESPONSE_STEP),
         )
-        simulated = _phasor(run.time, run.condensed_loads()[:, column], frequency)
-        inputs = np.zeros(len(linear.inputs), dtype=complex)
-        by_name = {w.name: w for w in wheels}
-        for i, (name, axis) in enumerate(linear.inputs):
-            wheel = by_name[name]
-            x = run.position[0] + wheel.position[0]
-            for u in irregularity.undulations:
-                if u.rail == wheel.rail and (u.direction == "lateral") == (axis == "y"):
-                    inputs[i] += u.amplitude * np.exp(1j * (2 * np.pi * x / u.wavelength + u.phase))
-        contact = linear.frequency_response(frequency, inputs)["contact"]
-        fz = -np.array([contact[linear.inputs.index((w.name, "z"))] for w in wheels])
-        fy = -np.array([contact[linear.inputs.index((w.name, "y"))] for w in wheels])
-        arm = np.array([w.position for w in wheels]) - np.asarray(car.centre_of_gravity)
-        expected = (fz.sum(), fy.sum(), (fz * arm[:, 1] - fy * arm[:, 2]).sum())[column]
+        simulated = fitted_phasor(run.time, run.condensed_loads()[:, column], frequency)
+        expected = response_loads(car, irregularity, frequency, run.position[0], "wheel")[column]
         checks.append(
             Check(
                 f"{label} at {frequency} Hz: complex amplitude",

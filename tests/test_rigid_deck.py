@@ -13,11 +13,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railbridge.irregularities import IrregularitySet, Undulation, load_irregularities
+from railbridge.irregularities import IrregularitySet, load_irregularities
 from railbridge.loads import condense, expand_resultant
-from railbridge.parameters import Meta
 from railbridge.vehicles import RunOptions, run_on_rigid_deck
-from railbridge.vehicles.linear import linear_vehicle
+from railbridge.verification import (
+    fitted_phasor,
+    harmonic_rails,
+    response_loads,
+    slowest_decay_time,
+)
 
 FREQUENCY_RESPONSE_TOLERANCE = 0.01
 """The issue's target: steady-state amplitude and phase within 1 % of the frequency response."""
@@ -30,22 +34,6 @@ DECAY_TIMES = 7.0
 RECORDED = 100.0
 
 
-def slowest_decay_time(car) -> float:
-    """Longest modal time constant 1 / (zeta w) of the linear car [s] (complex eigenvalues)."""
-    linear = linear_vehicle(car)
-    n = len(linear.dofs)
-    state = np.block(
-        [
-            [np.zeros((n, n)), np.eye(n)],
-            [
-                -np.linalg.solve(linear.mass, linear.stiffness),
-                -np.linalg.solve(linear.mass, linear.damping),
-            ],
-        ]
-    )
-    return float(np.max(-1.0 / np.linalg.eigvals(state).real))
-
-
 @pytest.fixture(scope="module")
 def run_in(car) -> float:
     return DECAY_TIMES * slowest_decay_time(car) * SPEED
@@ -53,52 +41,12 @@ def run_in(car) -> float:
 
 def harmonic(direction: str, wavelength: float, right_phase: float) -> IrregularitySet:
     """One harmonic undulation on both rails, the right one shifted by ``right_phase``."""
-    undulations = tuple(
-        Undulation(
-            rail=rail,
-            direction=direction,
-            amplitude=AMPLITUDE,
-            length=wavelength / 2.0,
-            half_waves=1.0,
-            phase=phase,
-        )
-        for rail, phase in (("left", 0.0), ("right", right_phase))
-    )
-    return IrregularitySet(meta=Meta("test", "test"), undulations=undulations, notches=())
-
-
-def fitted_phasor(time: np.ndarray, signal: np.ndarray, frequency: float) -> complex:
-    """Complex amplitude F of signal = c0 + Im(F exp(i w t))."""
-    w = 2 * np.pi * frequency
-    basis = np.column_stack([np.ones_like(time), np.cos(w * time), np.sin(w * time)])
-    (_, cosine, sine), *_ = np.linalg.lstsq(basis, signal, rcond=None)
-    return complex(sine, cosine)
+    return harmonic_rails(direction, wavelength, right_phase, AMPLITUDE)
 
 
 def reference_loads(car, irregularity, frequency, start_position, sampling):
     """Condensed-load phasors from the linear model's frequency response."""
-    linear = linear_vehicle(car)
-    wheels = {w.name: w for w in car.wheels()}
-    inputs = np.zeros(len(linear.inputs), dtype=complex)
-    for i, (name, direction) in enumerate(linear.inputs):
-        wheel = wheels[name]
-        x = start_position + (wheel.position[0] if sampling == "wheel" else 0.0)
-        for u in irregularity.undulations:
-            if u.rail == wheel.rail and (u.direction == "lateral") == (direction == "y"):
-                inputs[i] += u.amplitude * np.exp(1j * (2 * np.pi * x / u.wavelength + u.phase))
-    contact = linear.frequency_response(frequency, inputs)["contact"]
-    vertical = np.array([contact[linear.inputs.index((n, "z"))] for n in wheels])
-    lateral = np.array([contact[linear.inputs.index((n, "y"))] for n in wheels])
-    cg = np.asarray(car.centre_of_gravity)
-    loads = []
-    fz, fy = -vertical, -lateral  # on the track
-    positions = np.array([w.position for w in wheels.values()]) - cg
-    loads.append(fz.sum())
-    loads.append(fy.sum())
-    loads.append((fz * positions[:, 1] - fy * positions[:, 2]).sum())
-    loads.append(-(fz * positions[:, 0]).sum())
-    loads.append((fy * positions[:, 0]).sum())
-    return np.array(loads)
+    return response_loads(car, irregularity, frequency, start_position, sampling)
 
 
 CASES = [
