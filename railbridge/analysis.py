@@ -234,7 +234,12 @@ def _solve_bridge(
     }
     if passage.bridge_model == "modal":
         return solve_modal_passage(
-            beam, moving, step, cutoff_frequency=passage.cutoff_frequency, **common
+            beam,
+            moving,
+            step,
+            cutoff_frequency=passage.cutoff_frequency,
+            integrator=passage.modal_integrator,
+            **common,
         )
     return solve_passage(beam, moving, step, **common)
 

@@ -12,7 +12,8 @@ stage takes as it is::
                       run_in [m], time_step [s] (optional), highest_frequency [Hz] (optional)
     [passage]         load_model ("condensed" | "wheels"), load_scheme ("consistent" | "node"),
                       load_height [m], time_step [s] (optional), time_after [s],
-                      bridge_model ("fe" | "modal"), cutoff_frequency [Hz]
+                      bridge_model ("fe" | "modal"), cutoff_frequency [Hz],
+                      modal_integrator ("recurrence" | "exudyn")
     [quasi_static]    impact_code (a key of railbridge.codes.code_coefficients), lateral_fraction,
                       lateral_direction (+1 left, -1 right), lateral_load_height [m] (optional:
                       the top of the rail), track ("ballasted" | "direct"), comfort level
@@ -25,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from .arguments import suggest
-from .bridge.modes import MODAL_CUTOFF_FREQUENCY
+from .bridge.modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS
 from .bridge.moving_loads import LOAD_SCHEMES
 from .bridge.parameters import Bridge, load_bridge
 from .codes import IMPACT_CODES, TRACK_FORMS, en1990_comfort_levels
@@ -118,6 +119,10 @@ class PassageOptions(Parameters):
     cutoff_frequency : float
         Highest mode kept by the modal bridge [Hz]; the number of modes follows from it
         (default :data:`railbridge.bridge.modes.MODAL_CUTOFF_FREQUENCY`).
+    modal_integrator : {"recurrence", "exudyn"}
+        How the modal bridge steps its modal equations: Newmark's exact recurrence per mode in
+        numpy, or Exudyn's Newmark on the modal system; the same scheme, equal to round-off
+        (:mod:`railbridge.bridge.modal_passage`).
     """
 
     load_model: str = choice(LOAD_MODELS, default="condensed")
@@ -131,6 +136,7 @@ class PassageOptions(Parameters):
     cutoff_frequency: float = quantity(
         "Hz", default=MODAL_CUTOFF_FREQUENCY, bounds=(1e-3, 1e5), usual=(30.0, 5000.0)
     )
+    modal_integrator: str = choice(MODAL_INTEGRATORS, default="recurrence")
 
 
 @dataclass(frozen=True, slots=True)

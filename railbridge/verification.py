@@ -533,6 +533,65 @@ def _chain_checks() -> tuple[list[Check], dict]:
     return checks, curves
 
 
+RECURRENCE_TOLERANCE = 1e-9
+"""Newmark's recurrence against Exudyn's Newmark and against the trapezoidal rule's poles
+(round-off)."""
+
+
+def _recurrence_checks() -> tuple[list[Check], dict]:
+    from .bridge.modal_passage import (
+        exudyn_newmark,
+        modal_basis,
+        newmark_filter,
+        newmark_recurrence,
+    )
+    from .bridge.moving_loads import ElementLoads
+
+    scenario = apply(load_scenario("paper-n5"), {"passage.bridge_model": "modal"})
+    run = run_scenario(scenario, envelopes=False)
+    response = run.passage.response
+    basis = modal_basis(run.beam, scenario.passage.cutoff_frequency)
+    alpha, beta = response.damping
+    omega = basis.omega
+    damping = alpha + beta * omega**2
+    _, _, denominator = newmark_filter(omega, damping, response.time_step)
+    zeta = damping / (2 * omega)
+    lam = -zeta * omega + 1j * omega * np.sqrt(1 - zeta.astype(complex) ** 2)
+    expected = (1 + lam * response.time_step / 2) / (1 - lam * response.time_step / 2)
+    worst = max(
+        float(np.min(np.abs(np.roots(denominator[m]) - expected[m])) / abs(expected[m]))
+        for m in range(omega.size)
+    )
+    checks = [
+        Check(
+            f"poles of the recurrence, the worst of {omega.size} modes",
+            worst,
+            0.0,
+            "-",
+            worst,
+            RECURRENCE_TOLERANCE,
+            "relative",
+        )
+    ]
+    loads = ElementLoads.of(run.beam, run.passage.moving_loads, "consistent").products(
+        basis.modes.shapes.T
+    )
+    exudyn = exudyn_newmark(loads, omega, damping, response.time_step)
+    ours = newmark_recurrence(loads, omega, damping, response.time_step)
+    for index, label in ((0, "modal coordinates"), (1, "modal velocities")):
+        reference = exudyn[index].ravel()
+        checks.append(
+            _of_peak(
+                f"recurrence against Exudyn's Newmark, paper n = 5: {label}",
+                ours[index].ravel(),
+                reference,
+                "-",
+                RECURRENCE_TOLERANCE,
+            )
+        )
+    return checks, {}
+
+
 QUASI_STATIC_TOLERANCE = 0.01
 """The quasi-static column of Table 4 (issue 5's 1 %)."""
 QUASI_STATIC_BY_MAGNITUDE = (
@@ -620,6 +679,15 @@ SECTIONS: tuple[Section, ...] = (
         _chain_checks,
         "issue 4: 3 % on the reactions; issue 10: 0.5 % of the peak",
         figure="time [s]|vertical bending moment at mid-span [kN m]",
+    ),
+    Section(
+        "The modal bridge's time stepping",
+        "Newmark's average acceleration is the trapezoidal rule: each continuous eigenvalue "
+        "lambda of a mode maps to z = (1 + lambda h / 2) / (1 - lambda h / 2) (Hughes, The "
+        "Finite Element Method, 1987, section 9.1), which the recurrence's poles must be; and "
+        "Exudyn's Newmark on the same modal system, the paper's n = 5 loads.",
+        _recurrence_checks,
+        "round-off (1e-9)",
     ),
     Section(
         "The quasi-static design against Table 4",

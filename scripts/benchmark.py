@@ -21,7 +21,8 @@ hides a loss of accuracy.
 - ``bridge_steps_per_s`` (FE, 432 free DOFs) and ``modal_bridge_steps_per_s``: the bridge passage
   of the paper's case, its Exudyn solve; ``bridge_call_steps_per_s`` and
   ``modal_bridge_call_steps_per_s``: the whole call, the loads in and the Table 4 section forces
-  and reactions out;
+  and reactions out (the modal equations by Newmark's recurrence, the default), and
+  ``modal_bridge_exudyn_call_steps_per_s`` the same with Exudyn stepping them;
 - ``modal_vs_fe_max_relative_difference``: the largest difference between the modal and the FE
   bridge over the Table 4 histories of the paper's n = 5 case, peak-normalised, and
   ``modal_vs_fe_relative_difference`` per history (with the deck acceleration counted to 30 Hz);
@@ -343,13 +344,16 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
         response.read(readings)
         return response
 
-    def modal_call() -> Any:
-        response = solve_modal_passage(beam, moving, step, damping=damping, gravity=gravity)
+    def modal_call(integrator: str = "recurrence") -> Any:
+        response = solve_modal_passage(
+            beam, moving, step, damping=damping, gravity=gravity, integrator=integrator
+        )
         response.read(readings)
         return response
 
     fe_time, fe = best_time(fe_call, repeat)
     modal_time, modal = best_time(modal_call, repeat)
+    modal_exudyn_time, _ = best_time(lambda: modal_call("exudyn"), repeat)
     bridge_steps = moving.number_of_times - 1
     full_time, fe_run = best_time(lambda: run_scenario(scenario), repeat)
     modal_scenario = dataclasses.replace(
@@ -374,6 +378,7 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
         "modal_bridge_cutoff_hz": modal.metadata["cutoff_frequency_hz"],
         "modal_bridge_steps_per_s": bridge_steps / modal.metadata["wall_time_s"],
         "modal_bridge_call_steps_per_s": bridge_steps / modal_time,
+        "modal_bridge_exudyn_call_steps_per_s": bridge_steps / modal_exudyn_time,
         "modal_vs_fe_max_relative_difference": max(differences[name] for name in table4),
         "modal_vs_fe_relative_difference": differences,
         "full_run_s": full_time,

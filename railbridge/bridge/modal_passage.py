@@ -18,6 +18,15 @@ element vectors in blocks (:meth:`railbridge.bridge.moving_loads.ElementLoads.pr
 result is a linear reading of (q, q', q'', f) (:meth:`ModalResponse.read`). What depends only on
 the beam and the cutoff (the modes, R, the self weight's deflection) is computed once per beam
 (:func:`modal_basis`).
+
+Two integrators of the modal equations, the same Newmark scheme (average acceleration): Exudyn's
+(``integrator="exudyn"``, the system above) and its exact recurrence in numpy
+(``integrator="recurrence"``, the default): with a constant step each decoupled modal equation
+q'' + c q' + omega^2 q = f under Newmark is a linear time-invariant recurrence of second order
+from f to q (its coefficients from Newmark's update, :func:`newmark_filter`), run by
+:func:`scipy.signal.lfilter`, mode by mode, in microseconds instead of Exudyn's per-step cost;
+the two agree to round-off (tests/test_modal_recurrence.py). Exudyn's system stays the one the
+coupled vehicle-bridge models build on.
 """
 
 from __future__ import annotations
@@ -31,9 +40,10 @@ from typing import Any
 import exudyn as exu
 import numpy as np
 import scipy.linalg
+import scipy.signal
 from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
-from ..arguments import number
+from ..arguments import choice, number
 from ..errors import ParameterError
 from ..simulation import (
     add_node_sensor,
@@ -45,7 +55,7 @@ from ..simulation import (
 )
 from .beam import BeamModel
 from .damping import RayleighDamping
-from .modes import MODAL_CUTOFF_FREQUENCY, BeamModes, beam_modes
+from .modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS, BeamModes, beam_modes
 from .moving_loads import ElementLoads, LoadScheme, MovingLoads
 from .passage import check_load_grid, solver_metadata
 from .sections import Readings
@@ -54,8 +64,11 @@ __all__ = [
     "DEFAULT_CUTOFF_FREQUENCY",
     "ModalBasis",
     "ModalResponse",
+    "exudyn_newmark",
     "kept_modes",
     "modal_basis",
+    "newmark_filter",
+    "newmark_recurrence",
     "solve_modal_passage",
 ]
 
@@ -267,7 +280,7 @@ def _modal_system(
     return node, body
 
 
-def _integrate(
+def exudyn_newmark(
     modal_loads: np.ndarray, omega: np.ndarray, damping: np.ndarray, time_step: float
 ) -> list[np.ndarray]:
     """q, q', q'' of the modal equations under the modal loads, by Exudyn's Newmark; the system
@@ -297,6 +310,84 @@ def _integrate(
     return [q, q_t, q_tt]
 
 
+def newmark_filter(
+    omega: np.ndarray, damping: np.ndarray, time_step: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The recurrences from the modal load f to the modal coordinate q and to its velocity v
+    under Newmark's average acceleration, one per mode:
+    q_n = sum_i b_i f_(n-i) - a_1 q_(n-1) - a_2 q_(n-2), and the same for v with its own b.
+
+    With a_n = f_n - c v_n - k q_n (the equation of motion at each step) Newmark's update is
+    x_(n+1) = A x_n + B0 f_n + B1 f_(n+1) on x = (q, v); with y = x - B1 f it is the state
+    space y_(n+1) = A y_n + (A B1 + B0) f_n, x_n = y_n + B1 f_n, whose transfer functions have
+    the denominator det(z I - A) and the numerators e_i^T adj(z I - A) (A B1 + B0) +
+    B1_i det(z I - A).
+
+    Parameters
+    ----------
+    omega, damping : numpy.ndarray
+        (n_modes,) omega [rad/s] and c = alpha + beta omega^2 [1/s] of each mode.
+    time_step : float
+        h [s].
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, numpy.ndarray)
+        The numerators of q and of v and the denominator, (n_modes, 3) each, a[:, 0] = 1.
+    """
+    h = time_step
+    k = np.asarray(omega, dtype=float) ** 2
+    c = np.asarray(damping, dtype=float)
+    one = np.ones_like(k)
+    effective = 1.0 + c * h / 2.0 + k * h**2 / 4.0
+    # predictor (q*, v*) from (q_n, v_n, f_n), then the corrector with f_(n+1)
+    predictor = np.array(
+        [[1.0 - k * h**2 / 4.0, h - c * h**2 / 4.0], [-k * h / 2.0, 1.0 - c * h / 2.0]]
+    )
+    load_now = np.array([h**2 / 4.0 * one, h / 2.0 * one])
+    corrector = np.array(
+        [
+            [1.0 - k * h**2 / (4.0 * effective), -c * h**2 / (4.0 * effective)],
+            [-k * h / (2.0 * effective), 1.0 - c * h / (2.0 * effective)],
+        ]
+    )
+    load_next = np.array([h**2 / (4.0 * effective), h / (2.0 * effective)])
+    a = np.einsum("ijm,jkm->ikm", corrector, predictor)
+    b = np.einsum("ijm,jm->im", a, load_next) + np.einsum("ijm,jm->im", corrector, load_now)
+    denominator = np.column_stack(
+        [one, -(a[0, 0] + a[1, 1]), a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]]
+    )
+    zero = 0.0 * one
+    # adj(z I - A) = [[z - A11, A01], [A10, z - A00]]
+    q = load_next[0][:, None] * denominator + np.column_stack(
+        [zero, b[0], -a[1, 1] * b[0] + a[0, 1] * b[1]]
+    )
+    v = load_next[1][:, None] * denominator + np.column_stack(
+        [zero, b[1], a[1, 0] * b[0] - a[0, 0] * b[1]]
+    )
+    return q, v, denominator
+
+
+def newmark_recurrence(
+    modal_loads: np.ndarray, omega: np.ndarray, damping: np.ndarray, time_step: float
+) -> list[np.ndarray]:
+    """q, q', q'' of the modal equations by Newmark's recurrence, from rest in the static state
+    of the first loads (as :func:`exudyn_newmark`); q'' from the equation of motion."""
+    static = modal_loads[0] / omega**2
+    for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
+    # the motion about the static state starts at zero: filters from rest, mode by mode
+    change = np.ascontiguousarray((modal_loads - modal_loads[0]).T)
+    q = np.empty_like(change)
+    v = np.empty_like(change)
+    for mode in range(omega.size):
+        q[mode] = scipy.signal.lfilter(for_q[mode], denominator[mode], change[mode])
+        v[mode] = scipy.signal.lfilter(for_v[mode], denominator[mode], change[mode])
+    q = q.T + static
+    v = np.ascontiguousarray(v.T)
+    a = modal_loads - damping * v - omega**2 * q
+    return [q, v, a]
+
+
 def solve_modal_passage(
     model: BeamModel,
     moving: MovingLoads,
@@ -307,6 +398,7 @@ def solve_modal_passage(
     gravity: float = 0.0,
     cutoff_frequency: float = DEFAULT_CUTOFF_FREQUENCY,
     static_correction: bool = True,
+    integrator: str = "recurrence",
 ) -> ModalResponse:
     """Time history of the deck under moving loads, on its modes (Exudyn, Newmark).
 
@@ -328,6 +420,9 @@ def solve_modal_passage(
         Modes up to this frequency are kept [Hz].
     static_correction : bool
         Add the static response of the truncated modes (mode-acceleration method).
+    integrator : {"recurrence", "exudyn"}
+        Newmark's recurrence in numpy, or Exudyn's Newmark on the modal system (the same
+        scheme; see the module docstring).
 
     Returns
     -------
@@ -339,13 +434,15 @@ def solve_modal_passage(
     time_step = number("time_step", time_step, "s", "positive")
     gravity = number("gravity", gravity, "m/s^2", "non_negative")
     check_load_grid(moving, time_step)
+    choice("integrator", integrator, MODAL_INTEGRATORS)
     basis = modal_basis(model, float(cutoff_frequency))
     omega = basis.omega
     alpha, beta = damping if damping is not None else (0.0, 0.0)
     started = wall_clock.perf_counter()
     element_loads = ElementLoads.of(model, moving, scheme)
     modal_loads = element_loads.products(basis.modes.shapes.T)
-    q, q_t, q_tt = _integrate(modal_loads, omega, alpha + beta * omega**2, time_step)
+    step = newmark_recurrence if integrator == "recurrence" else exudyn_newmark
+    q, q_t, q_tt = step(modal_loads, omega, alpha + beta * omega**2, time_step)
     response = ModalResponse(
         time=moving.time.copy(),
         coordinates=q,
@@ -370,4 +467,8 @@ def solve_modal_passage(
         static_correction=static_correction,
         scheme=scheme,
     )
+    if integrator == "recurrence":
+        metadata["integrator"] = (
+            "Newmark average acceleration, its exact recurrence per mode (scipy.signal.lfilter)"
+        )
     return dataclasses.replace(response, metadata=metadata)
