@@ -19,14 +19,17 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+import scipy.linalg
 
 from .analysis import run_scenario
+from .axle_trains import hslm_a, hslm_a_trains
 from .bridge import bridge_rayleigh, exudyn_beam_modes, rayleigh_damping_ratio, solve_static
 from .bridge.beam import BeamModel, beam_model
 from .bridge.modes import beam_modes
 from .bridge.moving_loads import MovingLoads
 from .bridge.parameters import Bridge, load_bridge
 from .bridge.passage import solve_passage
+from .bridge.simple_span import SimpleSpan, simple_span_passage
 from .closed_form import (
     bending_frequency,
     midspan_deflection_point_load,
@@ -51,6 +54,7 @@ from .vehicles.train_run import run_train
 __all__ = [
     "SECTIONS",
     "Check",
+    "exact_modal_superposition",
     "Section",
     "fitted_phasor",
     "harmonic_rails",
@@ -592,6 +596,155 @@ def _recurrence_checks() -> tuple[list[Check], dict]:
     return checks, {}
 
 
+# --------------------------------------------------------------------------------------------
+# HSLM-A and the simple span
+# --------------------------------------------------------------------------------------------
+
+CALDINTAV_A1_HEAD = [0.0, 3.0, 14.0, 17.0, 20.525, 22.525, 35.7625, 37.7625, 53.7625]
+CALDINTAV_A1_TAIL = [361.7625, 375.0, 377.0, 380.525, 383.525, 394.525, 397.525]
+"""HSLM-A1's first and last axles [m]: UPM's caldintav v3.0, ``trains/a01.def`` (an open
+implementation of EN 1991-2 with full axle lists)."""
+HSLM_LENGTHS = {
+    1: 397.525,
+    2: 398.525,
+    3: 397.525,
+    4: 394.525,
+    5: 389.525,
+    6: 382.525,
+    7: 397.525,
+    8: 387.525,
+    9: 375.525,
+    10: 388.525,
+}
+"""First to last axle of HSLM-A1 ... A10 [m], from the axle lists of caldintav and
+SincBridgeDynamics.jl (the research notes in shared/CODES.md)."""
+HSLM_WEIGHTS_KN = {
+    1: 8500,
+    2: 9600,
+    3: 8280,
+    4: 8360,
+    5: 7140,
+    6: 7200,
+    7: 7600,
+    8: 7220,
+    9: 7560,
+    10: 7560,
+}
+"""Total weights of HSLM-A1 ... A10 [kN], (2 N + 14) P from Table 6.3."""
+
+
+HSLM_PASSAGE_TOLERANCE = 0.005
+"""The simple span's passage against the exact modal superposition (issue 12's 0.5 %)."""
+HSLM_SPAN = SimpleSpan(
+    span_length=20.0, first_frequency=5.0, mass_per_length=15_000.0, damping_ratio=0.01
+)
+"""The span of the HSLM checks: 20 m, 5 Hz, 15 t/m, 1 %."""
+
+
+def exact_modal_superposition(span, train, speed: float, modes: int, step: float):
+    """Mid-span deflection and acceleration of a simple span under a train of moving forces, by
+    exact integration of each mode (the matrix exponential of the mode's equation augmented with
+    a load linear over each step): a modal superposition independent of
+    :func:`railbridge.bridge.simple_span.simple_span_passage` (its Newmark recurrence)."""
+    length = span.span_length
+    time = np.arange(0.0, (length + train.length) / speed + step / 2, step)
+    x = speed * time[:, None] - train.positions[None, :]
+    inside = (x >= 0) & (x <= length)
+    displacement = np.zeros_like(time)
+    acceleration = np.zeros_like(time)
+    for j in range(1, modes + 1):
+        omega = 2 * math.pi * span.first_frequency * j**2
+        zeta = span.damping_ratio
+        load = (np.where(inside, np.sin(j * math.pi * x / length), 0.0) @ train.loads) / (
+            span.mass_per_length * length / 2
+        )
+        system = np.zeros((4, 4))
+        system[:2, :2] = [[0.0, 1.0], [-(omega**2), -2 * zeta * omega]]
+        system[1, 2] = 1.0  # the load p = p_i + s t
+        system[2, 3] = 1.0
+        transition = scipy.linalg.expm(system * step)
+        state = np.zeros(2)
+        q = np.zeros_like(time)
+        v = np.zeros_like(time)
+        for i in range(time.size - 1):
+            slope = (load[i + 1] - load[i]) / step
+            state = (
+                transition[:2, :2] @ state + transition[:2, 2] * load[i] + transition[:2, 3] * slope
+            )
+            q[i + 1], v[i + 1] = state
+        phi = math.sin(j * math.pi / 2)
+        displacement += phi * q
+        acceleration += phi * (load - 2 * zeta * omega * v - omega**2 * q)
+    return displacement, acceleration
+
+
+def _hslm_checks() -> tuple[list[Check], dict]:
+    checks = []
+    a1 = hslm_a(1).positions
+    listed = np.array(CALDINTAV_A1_HEAD + CALDINTAV_A1_TAIL)
+    ours = np.concatenate([a1[: len(CALDINTAV_A1_HEAD)], a1[-len(CALDINTAV_A1_TAIL) :]])
+    deviation = float(np.max(np.abs(ours - listed)))
+    checks.append(
+        Check(
+            "HSLM-A1 axles against caldintav's list",
+            deviation,
+            0.0,
+            "m",
+            deviation,
+            1e-9,
+            "absolute",
+        )
+    )
+    for number, train in enumerate(hslm_a_trains(), start=1):
+        checks.append(
+            _relative(
+                f"HSLM-A{number}: first to last axle",
+                train.length,
+                HSLM_LENGTHS[number],
+                "m",
+                1e-12,
+            )
+        )
+        checks.append(
+            _relative(
+                f"HSLM-A{number}: total weight",
+                train.total_load,
+                HSLM_WEIGHTS_KN[number] * 1e3,
+                "N",
+                1e-12,
+            )
+        )
+    curves = {}
+    for number, speed in ((1, 90.0), (4, 105.0), (9, 70.0)):
+        train = hslm_a(number)
+        response = simple_span_passage(HSLM_SPAN, train, speed, modes=3)
+        displacement, acceleration = exact_modal_superposition(
+            HSLM_SPAN, train, speed, 3, response.time[1] / 5
+        )
+        label = f"HSLM-A{number} at {speed * 3.6:.0f} km/h, 3 modes"
+        for name, ours_, reference in (
+            ("displacement", response.displacement, displacement),
+            ("acceleration", response.acceleration, acceleration),
+        ):
+            checks.append(
+                _relative(
+                    f"{label}: peak mid-span {name}",
+                    float(np.max(np.abs(ours_))),
+                    float(np.max(np.abs(reference))),
+                    "m" if name == "displacement" else "m/s^2",
+                    HSLM_PASSAGE_TOLERANCE,
+                )
+            )
+        if number == 4:
+            fine = np.arange(displacement.size) * response.time[1] / 5
+            curves["railbridge HSLM-A4, 378 km/h (resonance)"] = (
+                response.time,
+                response.acceleration,
+            )
+            curves["exact modal superposition"] = (fine, acceleration)
+    return checks, curves
+
+
 QUASI_STATIC_TOLERANCE = 0.01
 """The quasi-static column of Table 4 (issue 5's 1 %)."""
 QUASI_STATIC_BY_MAGNITUDE = (
@@ -688,6 +841,17 @@ SECTIONS: tuple[Section, ...] = (
         "Exudyn's Newmark on the same modal system, the paper's n = 5 loads.",
         _recurrence_checks,
         "round-off (1e-9)",
+    ),
+    Section(
+        "HSLM-A and the simple span",
+        "HSLM-A1 ... A10 (EN 1991-2:2003 6.4.6.1.1, Fig. 6.12, Table 6.3) against the axle lists "
+        "of UPM's caldintav and SincBridgeDynamics.jl (lengths, weights, A1's axles); the simple "
+        "span's moving-force passage (Newmark's recurrence on the closed-form modes) against a "
+        "modal superposition integrated exactly (matrix exponential, loads linear over a step "
+        "five times shorter), 20 m, 5 Hz, 15 t/m, 1 %.",
+        _hslm_checks,
+        "issue 12: 0.5 % on displacement and acceleration; the geometry to round-off",
+        figure="time [s]|mid-span acceleration [m/s^2]",
     ),
     Section(
         "The quasi-static design against Table 4",

@@ -43,12 +43,16 @@ def _number(value: float) -> str:
 def _error(check: Check) -> str:
     if check.measure == "order":
         return f"{check.error:.3f}"
+    if check.measure == "absolute":
+        return f"{check.error:.3g} {check.unit}"
     return f"{100 * check.error:.3g} %"
 
 
 def _tolerance(check: Check) -> str:
     if check.measure == "order":
         return f"{check.tolerance:g}"
+    if check.measure == "absolute":
+        return f"{check.tolerance:g} {check.unit}"
     return f"{100 * check.tolerance:g} %"
 
 
@@ -81,7 +85,8 @@ def manual(
         "",
         "Errors: *relative* is |railbridge - reference| / |reference|; *of peak* is the largest",
         "difference over the whole history divided by the reference's peak (the table shows both",
-        "at the reference's peak); *order* is |observed order - 2|.",
+        "at the reference's peak); *order* is |observed order - 2|; *absolute* the largest",
+        "difference in the check's unit.",
         "",
     ]
     if failed:

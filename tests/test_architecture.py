@@ -30,6 +30,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "codes",
         "loads",
         "resonance",
+        "axle_trains",
     ),
     # 1: parameter files; the shared Exudyn sequence
     ("parameters", "simulation"),

@@ -1,0 +1,229 @@
+"""A simply supported span from its properties, crossed by a train of moving axle loads.
+
+The quick check of EN 1991-2 practice: an Euler-Bernoulli beam defined by its span L, first
+bending frequency n_0, mass per metre m and damping ratio zeta (the same for every mode), its
+modes in closed form (phi_j = sin(j pi x / L), omega_j = j^2 omega_0, modal mass m L / 2;
+Blevins 1979, table 8-1a), the moving forces' modal loads sum_k P_k phi_j(x_k(t)) stepped by
+Newmark's exact recurrence (:func:`railbridge.bridge.modal_passage.newmark_filter`).
+
+Modes kept: ``modes = N`` keeps the first N bending modes and nothing else (the literature's
+usual form); ``modes = None`` keeps those up to the frequency of EN 1990 A2.4.4.2.1,
+max(30 Hz, 1.5 n_0, n_3), and adds the static response of the others to the displacement (the
+exact static deflection of the point loads minus that of the kept modes: the mode-acceleration
+method). Accelerations are those of the kept modes.
+
+Pure numpy and scipy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.signal
+
+from ..arguments import integer, number
+from ..axle_trains import AxleTrain
+from ..codes import en1990_acceleration_frequency
+from ..errors import ParameterError
+from .modal_passage import newmark_filter
+
+__all__ = ["SimpleSpan", "SpanResponse", "point_load_deflection", "simple_span_passage"]
+
+STEPS_PER_PERIOD = 80
+"""Time steps per period of the highest mode kept [-]: Newmark's period error (w h)^2 / 12 is
+5e-4, and a peak read on the step grid at most 1 - cos(pi / 80) = 8e-4 low (at 40 steps the
+peak acceleration of HSLM-A9 at 70 m/s on a 20 m span was 0.66 % from the exact modal
+superposition; at 80, 0.15 %: tests/test_hslm.py)."""
+MAXIMUM_MODES = 200
+"""The most modes a span keeps [-]."""
+
+
+@dataclass(frozen=True)
+class SimpleSpan:
+    """A simply supported Euler-Bernoulli span.
+
+    Parameters
+    ----------
+    span_length : float
+        L [m].
+    first_frequency : float
+        n_0, the first bending frequency [Hz].
+    mass_per_length : float
+        m [kg/m].
+    damping_ratio : float
+        zeta of every mode [-].
+    """
+
+    span_length: float
+    first_frequency: float
+    mass_per_length: float
+    damping_ratio: float
+
+    def __post_init__(self) -> None:
+        number("span_length", self.span_length, "m", "positive")
+        number("first_frequency", self.first_frequency, "Hz", "positive")
+        number("mass_per_length", self.mass_per_length, "kg/m", "positive")
+        number("damping_ratio", self.damping_ratio, "-", "fraction")
+
+    @property
+    def bending_stiffness(self) -> float:
+        """E I from n_0 = (pi / (2 L^2)) sqrt(E I / m) [N m^2]."""
+        return (
+            self.mass_per_length * (2 * self.first_frequency * self.span_length**2 / math.pi) ** 2
+        )
+
+    def frequencies(self, count: int) -> np.ndarray:
+        """n_j = j^2 n_0, j = 1 ... count [Hz]."""
+        return self.first_frequency * np.arange(1, count + 1) ** 2
+
+    def code_modes(self) -> int:
+        """How many modes reach max(30 Hz, 1.5 n_0, n_3) (EN 1990 A2.4.4.2.1) [-]."""
+        highest = en1990_acceleration_frequency(self.frequencies(3))
+        return int(math.floor(math.sqrt(highest / self.first_frequency) + 1e-9))
+
+
+@dataclass(frozen=True)
+class SpanResponse:
+    """A passage's response at one section.
+
+    Parameters
+    ----------
+    time : numpy.ndarray
+        (n_t,) from the first axle's entry [s].
+    displacement, acceleration : numpy.ndarray
+        (n_t,) downward deflection [m] and its acceleration [m/s^2].
+    modes : int
+        Modes kept.
+    static_correction : bool
+    """
+
+    time: np.ndarray
+    displacement: np.ndarray
+    acceleration: np.ndarray
+    modes: int
+    static_correction: bool
+
+
+def point_load_deflection(
+    x: float, positions: np.ndarray, loads: np.ndarray, span_length: float, stiffness: float
+) -> np.ndarray:
+    """Static deflection at x of point loads at ``positions`` on a simply supported beam
+    (Timoshenko and Gere 1972, appendix G): for a load P at a, b = L - a, x <= a:
+    P b x (L^2 - b^2 - x^2) / (6 L E I), and the mirror for x > a; zero for loads off the span.
+
+    Parameters
+    ----------
+    x : float
+        Section [m].
+    positions, loads : numpy.ndarray
+        (..., n_loads) positions [m] and downward loads [N].
+    span_length, stiffness : float
+        L [m], E I [N m^2].
+    """
+    span = span_length
+    a = np.asarray(positions, dtype=float)
+    on = (a >= 0.0) & (a <= span)
+    b = span - a
+    left = loads * b * x * (span**2 - b**2 - x**2)
+    right = loads * a * (span - x) * (span**2 - a**2 - (span - x) ** 2)
+    value = np.where(x <= a, left, right) / (6.0 * span * stiffness)
+    return np.sum(np.where(on, value, 0.0), axis=-1)
+
+
+def _on_span(
+    train: AxleTrain, speed: float, time: np.ndarray, length: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The (step, axle) index pairs with the axle on the span, 0 <= V t - x_k <= L."""
+    steps, axles = [], []
+    for axle, position in enumerate(train.positions):
+        first = int(np.searchsorted(time, position / speed, side="left"))
+        last = int(np.searchsorted(time, (position + length) / speed, side="right"))
+        steps.append(np.arange(first, last))
+        axles.append(np.full(last - first, axle))
+    return np.concatenate(steps), np.concatenate(axles)
+
+
+def simple_span_passage(
+    span: SimpleSpan,
+    train: AxleTrain,
+    speed: float,
+    *,
+    modes: int | None = None,
+    section: float | None = None,
+    time_after: float = 0.0,
+    time_step: float | None = None,
+) -> SpanResponse:
+    """The deflection and acceleration at a section while a train crosses at constant speed.
+
+    Parameters
+    ----------
+    span : SimpleSpan
+    train : AxleTrain
+    speed : float
+        [m/s].
+    modes : int, optional
+        Keep this many modes and no static correction; None: the code's modes with the static
+        correction (see the module docstring).
+    section : float, optional
+        Where [m]; mid-span when None.
+    time_after : float
+        How long the free vibration is followed after the last axle leaves [s].
+    time_step : float, optional
+        [s]; :data:`STEPS_PER_PERIOD` steps a period of the highest mode kept when None.
+    """
+    speed = number("speed", speed, "m/s", "positive")
+    time_after = number("time_after", time_after, "s", "non_negative")
+    length = span.span_length
+    x = length / 2 if section is None else number("section", section, "m", "non_negative")
+    correction = modes is None
+    count = span.code_modes() if modes is None else integer("modes", modes, minimum=1)
+    if count > MAXIMUM_MODES:
+        raise ParameterError(f"modes must be at most {MAXIMUM_MODES} [-], got {count}")
+    frequencies = span.frequencies(count)
+    omega = 2 * np.pi * frequencies
+    if time_step is None:
+        time_step = 1.0 / (STEPS_PER_PERIOD * frequencies[-1])
+    time_step = number("time_step", time_step, "s", "positive")
+    duration = (length + train.length) / speed + time_after
+    time = np.arange(int(math.ceil(duration / time_step)) + 1) * time_step
+    # the (step, axle) pairs with the axle on the span (the first enters at t = 0): only they load
+    steps, axles = _on_span(train, speed, time, length)
+    where = speed * time[steps] - train.positions[axles]
+    modal_mass = span.mass_per_length * length / 2
+    weights = train.loads[axles] / modal_mass
+    # sin(j t), j = 1 ... N, by the recurrence sin((j + 1) t) = 2 cos t sin(j t) - sin((j - 1) t)
+    theta = np.pi * where / length
+    twice_cosine = 2.0 * np.cos(theta)
+    previous, current = np.zeros_like(theta), np.sin(theta)
+    forces = np.empty((time.size, count))
+    for j in range(count):
+        forces[:, j] = np.bincount(steps, weights * current, minlength=time.size)
+        previous, current = current, twice_cosine * current - previous
+    damping = 2 * span.damping_ratio * omega
+    for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
+    q = np.empty_like(forces)
+    v = np.empty_like(forces)
+    for j in range(count):
+        q[:, j] = scipy.signal.lfilter(for_q[j], denominator[j], forces[:, j])
+        v[:, j] = scipy.signal.lfilter(for_v[j], denominator[j], forces[:, j])
+    a = forces - damping * v - omega**2 * q
+    at = np.sin(np.pi * np.arange(1, count + 1) * x / length)
+    displacement = q @ at
+    if correction:
+        exact = np.bincount(
+            steps,
+            point_load_deflection(
+                x, where[:, None], train.loads[axles][:, None], length, span.bending_stiffness
+            ),
+            minlength=time.size,
+        )
+        displacement = displacement + exact - (forces / omega**2) @ at
+    return SpanResponse(
+        time=time,
+        displacement=displacement,
+        acceleration=a @ at,
+        modes=count,
+        static_correction=correction,
+    )

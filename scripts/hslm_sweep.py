@@ -1,0 +1,116 @@
+"""Every HSLM-A train over a simply supported span, at every speed: the quick EN 1991-2 check.
+
+The span is an Euler-Bernoulli beam given by its span, first bending frequency, mass per metre
+and damping ratio (:mod:`railbridge.bridge.simple_span`); the ten HSLM-A trains of EN 1991-2
+(:func:`railbridge.axle_trains.hslm_a`) cross it as moving forces at each speed of the range.
+``--modes N`` keeps N bending modes and no static correction (the literature's usual form);
+without it the modes up to max(30 Hz, 1.5 n_0, n_3) with the static correction of the rest.
+Prints, per train, the largest mid-span displacement and acceleration and their speeds; with
+``--json`` the last line is one JSON object::
+
+    {"trains": {"HSLM-A1": {"max_displacement_m": ..., "speed_at_max_displacement_kmh": ...,
+                            "max_acceleration_m_s2": ..., "speed_at_max_acceleration_kmh": ...},
+                ...}}
+
+Example: ``python scripts/hslm_sweep.py --span 20 --frequency 5 --mass-per-length 15000
+--damping 0.01 --speeds-kmh 144:420:1``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+from railbridge.axle_trains import hslm_a_trains
+from railbridge.bridge.simple_span import SimpleSpan, simple_span_passage
+from railbridge.errors import ParameterError
+
+KMH = 3.6
+"""km/h per m/s."""
+
+
+def speeds_kmh(text: str) -> np.ndarray:
+    """``START:STOP:STEP`` [km/h], STOP included when on the step."""
+    try:
+        start, stop, step = (float(part) for part in text.split(":"))
+    except ValueError as error:
+        raise ParameterError(
+            f"--speeds-kmh must be START:STOP:STEP in km/h, got {text!r}"
+        ) from error
+    if not (0 < start <= stop and step > 0) or (stop - start) / step > 100_000:
+        raise ParameterError(
+            f"--speeds-kmh must have 0 < START <= STOP, STEP > 0 and at most 100 000 speeds "
+            f"[km/h], got {text!r}"
+        )
+    return start + step * np.arange(int(np.floor((stop - start) / step + 1e-9)) + 1)
+
+
+def _train_maxima(arguments: tuple[SimpleSpan, Any, np.ndarray, int | None]) -> dict[str, float]:
+    span, train, speeds, modes = arguments
+    displacements, accelerations = [], []
+    for speed in speeds:
+        response = simple_span_passage(span, train, speed / KMH, modes=modes)
+        displacements.append(float(np.max(np.abs(response.displacement))))
+        accelerations.append(float(np.max(np.abs(response.acceleration))))
+    d, a = int(np.argmax(displacements)), int(np.argmax(accelerations))
+    return {
+        "max_displacement_m": displacements[d],
+        "speed_at_max_displacement_kmh": float(speeds[d]),
+        "max_acceleration_m_s2": accelerations[a],
+        "speed_at_max_acceleration_kmh": float(speeds[a]),
+    }
+
+
+def run(
+    span: SimpleSpan, speeds: np.ndarray, modes: int | None = None, processes: int = 1
+) -> dict[str, Any]:
+    """Every HSLM-A train over the speeds [km/h]: the maxima of each."""
+    trains = hslm_a_trains()
+    tasks = [(span, train, speeds, modes) for train in trains]
+    if processes > 1:
+        with ProcessPoolExecutor(processes) as pool:
+            results = list(pool.map(_train_maxima, tasks))
+    else:
+        results = [_train_maxima(task) for task in tasks]
+    return {"trains": {train.name: result for train, result in zip(trains, results, strict=True)}}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--span", type=float, required=True, help="L [m]")
+    parser.add_argument("--frequency", type=float, required=True, help="n_0 [Hz]")
+    parser.add_argument("--mass-per-length", type=float, required=True, help="m [kg/m]")
+    parser.add_argument("--damping", type=float, required=True, help="zeta [-] (0.01 = 1 %%)")
+    parser.add_argument("--speeds-kmh", required=True, help="START:STOP:STEP [km/h]")
+    parser.add_argument("--modes", type=int, help="N bending modes, no static correction")
+    parser.add_argument("--processes", type=int, default=1, help="trains in parallel")
+    parser.add_argument("--json", action="store_true", help="print one JSON object last")
+    args = parser.parse_args(argv)
+    try:
+        span = SimpleSpan(args.span, args.frequency, args.mass_per_length, args.damping)
+        speeds = speeds_kmh(args.speeds_kmh)
+        result = run(span, speeds, args.modes, max(1, args.processes))
+    except ParameterError as error:
+        print(f"hslm_sweep: error: {error}", file=sys.stderr)
+        return 2
+    print(
+        f"{'train':<10} {'max w [mm]':>11} {'at [km/h]':>10} {'max a [m/s2]':>13} {'at [km/h]':>10}"
+    )
+    for name, row in result["trains"].items():
+        print(
+            f"{name:<10} {1e3 * row['max_displacement_m']:>11.3f} "
+            f"{row['speed_at_max_displacement_kmh']:>10.1f} {row['max_acceleration_m_s2']:>13.3f} "
+            f"{row['speed_at_max_acceleration_kmh']:>10.1f}"
+        )
+    if args.json:
+        print(json.dumps(result))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

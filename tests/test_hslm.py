@@ -1,0 +1,127 @@
+"""HSLM-A trains and the simple span's moving-force passage, against independent references.
+
+Oracles:
+
+- HSLM-A geometry: the axle list of HSLM-A1 as published in UPM's caldintav (``a01.def``) and the
+  trains' numbers of axles 2 N + 14, lengths 37.525 + (N + 2) D and weights (2 N + 14) P, the
+  composition of EN 1991-2 Figure 6.12 checked axle by axle against caldintav's and
+  SincBridgeDynamics' lists (``shared/CODES.md``, the research notes);
+- the resonant speeds v_i = n_0 D / i (EN 1991-2 eq. 6.9) by hand;
+- the passage: modal superposition written here independently of the production path, each mode
+  integrated exactly for loads linear over a step (the matrix exponential of the augmented
+  system), on a step five times finer, against :func:`simple_span_passage` (Newmark's
+  recurrence): mid-span displacement and acceleration within 0.5 % (the issue's target);
+- the static correction: a train crawling over the span gives the exact static deflection of its
+  point loads (Timoshenko and Gere's formula, and P L^3 / 48 E I at mid-span).
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from railbridge.axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_resonant_speeds
+from railbridge.bridge.simple_span import SimpleSpan, point_load_deflection, simple_span_passage
+from railbridge.errors import ParameterError
+from railbridge.verification import (
+    CALDINTAV_A1_HEAD,
+    CALDINTAV_A1_TAIL,
+    HSLM_LENGTHS,
+    HSLM_WEIGHTS_KN,
+    exact_modal_superposition,
+)
+
+PASSAGE_TOLERANCE = 0.005
+"""The issue's 0.5 % on displacement and acceleration."""
+SPAN = SimpleSpan(
+    span_length=20.0, first_frequency=5.0, mass_per_length=15_000.0, damping_ratio=0.01
+)
+
+
+def test_hslm_a1_axles_are_caldintavs():
+    train = hslm_a(1)
+    np.testing.assert_allclose(train.positions[:9], CALDINTAV_A1_HEAD, atol=1e-9)
+    np.testing.assert_allclose(train.positions[-7:], CALDINTAV_A1_TAIL, atol=1e-9)
+    assert np.all(train.loads == 170e3)
+
+
+@pytest.mark.parametrize("number", sorted(HSLM_A))
+def test_hslm_a_axles_length_and_weight(number):
+    train = hslm_a(number)
+    coaches = HSLM_A[number][0]
+    assert train.number_of_axles == 2 * coaches + 14
+    assert train.length == pytest.approx(HSLM_LENGTHS[number], abs=1e-9)
+    assert train.total_load == pytest.approx(HSLM_WEIGHTS_KN[number] * 1e3, rel=1e-12)
+    gaps = np.diff(train.positions)
+    assert np.all(gaps > 0)
+    # the shared bogies: axle pairs d apart, centres D apart
+    _, coach, spacing, _ = HSLM_A[number]
+    shared = train.positions[6 : 6 + 2 * (coaches + 1)]
+    np.testing.assert_allclose(np.diff(shared[::2]), coach, atol=1e-9)
+    np.testing.assert_allclose(shared[1::2] - shared[::2], spacing, atol=1e-9)
+
+
+def test_resonant_speeds():
+    np.testing.assert_allclose(hslm_resonant_speeds(4, 5.0), [105.0, 52.5, 35.0, 26.25])
+    with pytest.raises(ParameterError, match="HSLM-A number must be 1 to 10"):
+        hslm_a(11)
+    assert [t.name for t in hslm_a_trains()] == [f"HSLM-A{k}" for k in range(1, 11)]
+
+
+@pytest.mark.parametrize(("number", "speed"), [(1, 90.0), (4, 105.0), (9, 70.0)])
+def test_passage_equals_an_exact_modal_superposition(number, speed):
+    train = hslm_a(number)
+    modes = 3
+    ours = simple_span_passage(SPAN, train, speed, modes=modes)
+    step = ours.time[1] / 5
+    displacement, acceleration = exact_modal_superposition(SPAN, train, speed, modes, step)
+    peak_d = np.max(np.abs(displacement))
+    peak_a = np.max(np.abs(acceleration))
+    assert abs(np.max(np.abs(ours.displacement)) - peak_d) <= PASSAGE_TOLERANCE * peak_d
+    assert abs(np.max(np.abs(ours.acceleration)) - peak_a) <= PASSAGE_TOLERANCE * peak_a
+
+
+def test_a_crawling_train_gives_the_static_deflection():
+    from railbridge.axle_trains import AxleTrain
+
+    pair = AxleTrain("two axles", positions=np.array([0.0, 3.0]), loads=np.array([2e5, 1e5]))
+    # slow enough that the vibration a moving load starts, of relative order V / (2 n_0 L)
+    # (2.5e-4 here), is below the tolerance
+    speed = 0.05
+    crawl = simple_span_passage(SPAN, pair, speed, time_step=1e-3)
+    assert crawl.static_correction and crawl.modes == 3  # max(30, 7.5, 45) Hz: 3 modes
+    stiffness = SPAN.bending_stiffness
+    where = speed * crawl.time[:, None] - pair.positions[None, :]
+    loads = np.where((where >= 0) & (where <= SPAN.span_length), pair.loads, 0.0)
+    static = point_load_deflection(10.0, where, loads, SPAN.span_length, stiffness)
+    assert np.max(np.abs(crawl.displacement - static)) <= 1e-3 * np.max(np.abs(static))
+    one = point_load_deflection(10.0, np.array([10.0]), np.array([1e5]), 20.0, stiffness)
+    assert one == pytest.approx(1e5 * 20.0**3 / (48 * stiffness), rel=1e-12)
+
+
+def test_the_sweep_script_finds_the_resonant_speeds(load_script, capsys):
+    # resonance at v = n_0 D (EN 1991-2 eq. 6.9): A3 (D = 20 m) at 360 km/h, A4 (21 m) at 378 km/h
+    script = load_script("hslm_sweep")
+    status = script.main(
+        [
+            "--span", "20", "--frequency", "5", "--mass-per-length", "15000",
+            "--damping", "0.01", "--speeds-kmh", "350:390:2", "--modes", "3", "--json",
+        ]
+    )  # fmt: skip
+    assert status == 0
+    result = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert set(result["trains"]) == {f"HSLM-A{k}" for k in range(1, 11)}
+    for name, number in (("HSLM-A3", 3), ("HSLM-A4", 4)):
+        resonance = hslm_resonant_speeds(number, 5.0)[0] * 3.6
+        row = result["trains"][name]
+        assert abs(row["speed_at_max_acceleration_kmh"] - resonance) <= 2.0
+        assert row["max_acceleration_m_s2"] > 0 and row["max_displacement_m"] > 0
+
+
+def test_the_sweep_script_refuses_a_bad_range(load_script, capsys):
+    script = load_script("hslm_sweep")
+    argv = ["--span", "20", "--frequency", "5", "--mass-per-length", "15000", "--damping", "0.01"]
+    assert script.main([*argv, "--speeds-kmh", "300:200:1"]) == 2
+    assert "--speeds-kmh must have 0 < START <= STOP" in capsys.readouterr().err
