@@ -7,6 +7,8 @@
   and bridge, beside the paper's Table 3 when their files name it), with figures of the mode
   shapes and a JSON summary;
 - ``railbridge sweep | worst | resonance-map STUDY``: the studies of :mod:`railbridge.study`;
+- ``railbridge check BRIDGE --line-speed-kmh V``: the EN 1991-2 dynamic check, every HSLM-A
+  train over the speed range (:mod:`railbridge.en1991`), with its figure and JSON;
 - ``railbridge models``: the bundled parameter files and the installed vehicle types.
 
 Progress goes to stderr through :mod:`logging` (``--quiet`` keeps only warnings). Exit status:
@@ -24,8 +26,8 @@ from pathlib import Path
 from typing import Any
 
 from .constants import STANDARD_GRAVITY
-from .errors import RailbridgeError
-from .io import check_output_folder, json_text, write_json
+from .errors import ParameterError, RailbridgeError
+from .io import atomic_folder, check_output_folder, json_text, write_json
 from .parameters import catalogue, models_directory
 from .version import __version__
 
@@ -108,6 +110,63 @@ def _run(args: argparse.Namespace) -> int:
     print(f"Written: {output}/ ({', '.join(dict.fromkeys(written))})")
     if args.json:
         print(json_text({k: v for k, v in summary.items() if k != "metadata"}))
+    return EXIT_DONE
+
+
+def _check(args: argparse.Namespace) -> int:
+    from .axle_trains import hslm_a
+    from .bridge import load_bridge
+    from .en1991 import check_bridge
+    from .output.study_figures import plot_bridge_check
+
+    bridge = load_bridge(args.bridge)
+    output = Path(args.output) if args.output else DEFAULT_OUTPUT / f"check-{bridge.meta.name}"
+    check_output_folder(output)
+    trains = None
+    if args.trains:
+        names = [name.strip().upper().removeprefix("HSLM-") for name in args.trains.split(",")]
+        numbers = []
+        for name in names:
+            if not (name.startswith("A") and name[1:].isdigit()):
+                raise ParameterError(f"--trains: {name!r} is not an HSLM-A train (A1 ... A10)")
+            numbers.append(int(name[1:]))
+        trains = [hslm_a(k) for k in numbers]
+    logger.info(
+        f"railbridge {__version__}: EN 1991-2 check of {bridge.meta.name!r} at "
+        f"{args.line_speed_kmh:g} km/h -> {output}"
+    )
+    check = check_bridge(
+        bridge,
+        args.line_speed_kmh / 3.6,
+        speed_step=args.speed_step_kmh / 3.6,
+        trains=trains,
+        bridge_type=args.bridge_type,
+        track=args.track,
+        damping_ratio=args.damping,
+        processes=args.processes,
+        progress=logger.info,
+    )
+    summary = check.summary()
+    with atomic_folder(output) as folder:
+        plot_bridge_check(check, folder / "check.png")
+        write_json(folder / "check.json", summary)
+    acceleration = summary["deck_acceleration"]
+    print(f"dynamic analysis: {summary['dynamic_analysis_reason']}")
+    print(
+        f"deck acceleration: max {acceleration['max_m_s2']:.3f} m/s^2 ({acceleration['train']} "
+        f"at {acceleration['speed_kmh']:.1f} km/h), limit {acceleration['limit_m_s2']:g} m/s^2: "
+        f"{'passes' if acceleration['passes'] else 'FAILS'} ({acceleration['clause']})"
+    )
+    for name, row in summary["trains"].items():
+        print(
+            f"  {name:<9} a max {row['max_acceleration_m_s2']:7.3f} m/s^2 at "
+            f"{row['speed_at_max_acceleration_kmh']:6.1f} km/h; phi'dyn "
+            f"{row['phi_dynamic']:.3f} (1 + phi'dyn {'>' if row['exceeds_phi2'] else '<='} "
+            f"Phi2 = {summary['phi2']:.3f})"
+        )
+    print(f"Written: {output}/ (check.json, check.png)")
+    if args.json:
+        print(json_text(summary))
     return EXIT_DONE
 
 
@@ -257,6 +316,27 @@ def _parser() -> argparse.ArgumentParser:
         "a result against n and against V, with the modes marked (PNG)",
         _resonance_map,
     )
+
+    check = commands.add_parser(
+        "check", help="EN 1991-2 dynamic check: every HSLM-A train over the speed range"
+    )
+    check.add_argument("bridge", help="bridge catalogue name or TOML path")
+    check.add_argument(
+        "--line-speed-kmh", type=float, required=True, help="maximum line speed [km/h]"
+    )
+    check.add_argument("--speed-step-kmh", type=float, default=1.0, help="speed step [km/h]")
+    check.add_argument("--trains", help="HSLM-A trains, e.g. A1,A4 (default: all ten)")
+    check.add_argument(
+        "--bridge-type",
+        default="prestressed concrete",
+        help="for the damping of EN 1991-2 Table 6.6",
+    )
+    check.add_argument("--track", choices=("ballasted", "direct"), default="ballasted")
+    check.add_argument("--damping", type=float, help="damping ratio, overriding Table 6.6 [-]")
+    check.add_argument("--processes", type=int, default=1, help="trains in parallel")
+    check.add_argument("--output", help="results folder (default results/check-<bridge>)")
+    check.add_argument("--json", action="store_true", help="print the summary as JSON last")
+    check.set_defaults(handler=_check)
 
     models = commands.add_parser("models", help="list the bundled parameter files")
     models.set_defaults(handler=_models)

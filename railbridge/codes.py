@@ -41,12 +41,17 @@ __all__ = [
     "en1990_comfort_levels",
     "en1990_deck_acceleration_limit",
     "en1990_deflection_limit",
+    "BRIDGE_TYPES",
+    "en1991_additional_damping",
     "en1991_annex_c_phi2",
+    "en1991_damping",
+    "en1991_dynamic_analysis_required",
     "en1991_frequency_limits",
     "en1991_phi2",
     "en1991_phi3",
     "en1991_phi_dynamic",
     "en1991_real_train_phi",
+    "en1991_speed_range",
     "nbr7187_impact_coefficient",
     "nbr7187_lateral_force",
 ]
@@ -480,6 +485,174 @@ def en1991_frequency_limits(span_length: float) -> tuple[float, float]:
     else:
         lower = 23.58 * span**-0.592
     return lower, upper
+
+
+EN1991_DAMPING = {
+    "steel": (0.5, 0.125),
+    "composite": (0.5, 0.125),
+    "prestressed concrete": (1.0, 0.07),
+    "filler beam": (1.5, 0.07),
+    "reinforced concrete": (1.5, 0.07),
+}
+"""EN 1991-2:2003 Table 6.6: bridge type to (zeta at L >= 20 m [%], increase per metre below
+20 m [%/m]): zeta = a + b (20 - L) for L < 20 m, a for L >= 20 m."""
+EN1991_DAMPING_BREAK_SPAN = 20.0
+EN1991_ADDITIONAL_DAMPING_SPAN = 30.0
+"""Spans below which the additional damping of eq. (6.13) applies [m]."""
+EN1991_LOWEST_SPEED = 40.0
+"""The lowest speed of a dynamic analysis's range, 6.4.6.2 [m/s]."""
+EN1991_SPEED_FACTOR = 1.2
+"""The maximum design speed is 1.2 x the maximum line speed, 6.4.6.2 [-]."""
+EN1991_DYNAMIC_SPEED = 200.0 / 3.6
+"""Above this line speed a dynamic analysis is in general required, Figure 6.9 [m/s]."""
+BRIDGE_TYPES = tuple(EN1991_DAMPING)
+
+
+def en1991_damping(bridge_type: str, span_length: float) -> float:
+    """EN 1991-2:2003, 6.4.6.3.1, Table 6.6: the lower limit of the damping ratio zeta for the
+    dynamic analysis, by bridge type and span [-] (a fraction: 0.01 is 1 %).
+
+    Steel and composite 0.5 + 0.125 (20 - L) % below 20 m, 0.5 % above; prestressed concrete
+    1.0 + 0.07 (20 - L) % and 1.0 %; filler beam and reinforced concrete 1.5 + 0.07 (20 - L) % and
+    1.5 %. (The values as recorded in shared/CODES.md from open implementations and memory of
+    the standard: check them against the printed table.)
+
+    Parameters
+    ----------
+    bridge_type : {"steel", "composite", "prestressed concrete", "filler beam",
+        "reinforced concrete"}
+    span_length : float
+        L [m].
+    """
+    kind = choice("bridge_type", bridge_type, BRIDGE_TYPES)
+    span = number("span_length", span_length, "m", "positive")
+    base, slope = EN1991_DAMPING[kind]
+    below = max(0.0, EN1991_DAMPING_BREAK_SPAN - span)
+    return (base + slope * below) / PERCENT
+
+
+def en1991_additional_damping(span_length: float) -> float:
+    """EN 1991-2:2003, 6.4.6.4(4), eq. (6.13), Figure 6.15: the additional damping for spans
+    below 30 m where the vehicle-bridge interaction is not modelled [-] (a fraction):
+    dzeta = (0.0187 L - 0.00064 L^2) / (1 - 0.0441 L - 0.0044 L^2 + 0.000255 L^3) %, zero from
+    30 m on; the total damping is zeta + dzeta (eq. 6.14). (From shared/CODES.md, recorded from
+    memory of the standard: check it against the printed text.)
+
+    Parameters
+    ----------
+    span_length : float
+        L [m].
+    """
+    span = number("span_length", span_length, "m", "positive")
+    if span >= EN1991_ADDITIONAL_DAMPING_SPAN:
+        return 0.0
+    numerator = 0.0187 * span - 0.00064 * span**2
+    denominator = 1.0 - 0.0441 * span - 0.0044 * span**2 + 0.000255 * span**3
+    return max(0.0, numerator / denominator) / PERCENT
+
+
+def en1991_speed_range(
+    line_speed: float,
+    *,
+    step: float,
+    resonant_speeds: tuple[float, ...] | np.ndarray = (),
+    refinement: int = 4,
+    width: float = 0.05,
+) -> np.ndarray:
+    """EN 1991-2:2003, 6.4.6.2: the speeds of a dynamic analysis, from 40 m/s to the maximum
+    design speed 1.2 x the line speed, every ``step``, and each resonant speed v = n_0 D / i in
+    the range with ``refinement`` times finer steps either side of it within +- ``width`` (the
+    standard asks for smaller steps near resonance without a number; these are railbridge's)
+    [m/s].
+
+    Parameters
+    ----------
+    line_speed : float
+        The maximum line speed at the site [m/s].
+    step : float
+        The speed step [m/s].
+    resonant_speeds : sequence of float
+        [m/s].
+    refinement : int
+        How many times finer the step near a resonant speed [-].
+    width : float
+        Half-width of the refined band, relative to the resonant speed [-].
+    """
+    line = number("line_speed", line_speed, "m/s", "positive")
+    step = number("step", step, "m/s", "positive")
+    highest = EN1991_SPEED_FACTOR * line
+    if highest < EN1991_LOWEST_SPEED:
+        raise ParameterError(
+            f"line_speed {line_speed!r} m/s gives a maximum design speed {highest:.3g} m/s below "
+            f"the range's start of {EN1991_LOWEST_SPEED:g} m/s [m/s]"
+        )
+    count = int(math.floor((highest - EN1991_LOWEST_SPEED) / step + 1e-9)) + 1
+    if count > 100_000:
+        raise ParameterError(f"step {step!r} m/s gives {count} speeds, more than 100 000 [m/s]")
+    speeds = [EN1991_LOWEST_SPEED + k * step for k in range(count)]
+    speeds.append(highest)
+    fine = step / max(1, int(refinement))
+    for resonance in np.asarray(resonant_speeds, dtype=float):
+        # the resonant speed itself and the finer steps either side of it
+        half = int(math.floor(width * resonance / fine))
+        band = resonance + fine * np.arange(-half, half + 1)
+        speeds.extend(band[(band >= EN1991_LOWEST_SPEED) & (band <= highest)].tolist())
+    return np.unique(np.round(np.array(speeds), 9))
+
+
+def en1991_dynamic_analysis_required(
+    line_speed: float,
+    span_length: float,
+    first_frequency: float,
+    *,
+    continuous: bool = False,
+) -> tuple[bool, str]:
+    """EN 1991-2:2003, 6.4.4, Figure 6.9: is a dynamic analysis required? (True or False, and
+    the reason, naming the branch of the flow chart.)
+
+    The branches railbridge can decide: above 200 km/h a dynamic analysis is required (the
+    exception for simple structures needs the (v/n_0)_lim of Annex F, Tables F.1 and F.2, which
+    railbridge does not hold: it answers "required" and says so); up to 200 km/h a continuous
+    bridge needs none (note 5: the EN 1990 A2.4.4.2 limits must be met); a simply supported span
+    needs none when n_0 lies within the limits of Figure 6.10, and one otherwise (again without
+    the Annex F exception).
+
+    Parameters
+    ----------
+    line_speed : float
+        Maximum line speed at the site [m/s].
+    span_length : float
+        L [m].
+    first_frequency : float
+        n_0, the first bending frequency [Hz].
+    continuous : bool
+        Whether the bridge is continuous.
+    """
+    speed = number("line_speed", line_speed, "m/s", "positive")
+    frequency = number("first_frequency", first_frequency, "Hz", "positive")
+    if speed > EN1991_DYNAMIC_SPEED:
+        return True, (
+            f"Figure 6.9: V = {speed * 3.6:.0f} km/h > 200 km/h: dynamic analysis required (the "
+            f"exception of a simple structure with (v/n0) <= (v/n0)_lim of Annex F is not "
+            f"evaluated by railbridge)"
+        )
+    if continuous:
+        return False, (
+            f"Figure 6.9: V = {speed * 3.6:.0f} km/h <= 200 km/h and a continuous bridge: no "
+            f"dynamic analysis (note 5: check the EN 1990 A2.4.4.2 limits)"
+        )
+    lower, upper = en1991_frequency_limits(span_length)
+    if lower <= frequency <= upper:
+        return False, (
+            f"Figure 6.9: V <= 200 km/h and n0 = {frequency:.3g} Hz within the limits of "
+            f"Figure 6.10 ({lower:.3g} to {upper:.3g} Hz at L = {span_length:g} m): no dynamic "
+            f"analysis; the static analysis with Phi"
+        )
+    return True, (
+        f"Figure 6.9: V <= 200 km/h but n0 = {frequency:.3g} Hz outside the limits of Figure "
+        f"6.10 ({lower:.3g} to {upper:.3g} Hz at L = {span_length:g} m): dynamic analysis "
+        f"required (the Annex F exception is not evaluated by railbridge)"
+    )
 
 
 # --------------------------------------------------------------------------------------------

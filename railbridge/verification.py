@@ -29,7 +29,7 @@ from .bridge.modes import beam_modes
 from .bridge.moving_loads import MovingLoads
 from .bridge.parameters import Bridge, load_bridge
 from .bridge.passage import solve_passage
-from .bridge.simple_span import SimpleSpan, simple_span_passage
+from .bridge.simple_span import SimpleSpan, point_load_deflection, simple_span_passage
 from .closed_form import (
     bending_frequency,
     midspan_deflection_point_load,
@@ -54,6 +54,7 @@ from .vehicles.train_run import run_train
 __all__ = [
     "SECTIONS",
     "Check",
+    "en1991_checks",
     "exact_modal_superposition",
     "Section",
     "fitted_phasor",
@@ -641,40 +642,52 @@ HSLM_SPAN = SimpleSpan(
 """The span of the HSLM checks: 20 m, 5 Hz, 15 t/m, 1 %."""
 
 
-def exact_modal_superposition(span, train, speed: float, modes: int, step: float):
+def exact_modal_superposition(
+    span, train, speed: float, modes: int, step: float, rayleigh=None, time_after: float = 0.0
+):
     """Mid-span deflection and acceleration of a simple span under a train of moving forces, by
     exact integration of each mode (the matrix exponential of the mode's equation augmented with
     a load linear over each step): a modal superposition independent of
-    :func:`railbridge.bridge.simple_span.simple_span_passage` (its Newmark recurrence)."""
+    :func:`railbridge.bridge.simple_span.simple_span_passage` (its Newmark recurrence).
+
+    ``rayleigh`` (alpha [1/s], beta [s]) damps mode j by alpha + beta omega_j^2 instead of the
+    span's ratio."""
     length = span.span_length
-    time = np.arange(0.0, (length + train.length) / speed + step / 2, step)
+    time = np.arange(0.0, (length + train.length) / speed + time_after + step / 2, step)
     x = speed * time[:, None] - train.positions[None, :]
     inside = (x >= 0) & (x <= length)
-    displacement = np.zeros_like(time)
-    acceleration = np.zeros_like(time)
-    for j in range(1, modes + 1):
-        omega = 2 * math.pi * span.first_frequency * j**2
-        zeta = span.damping_ratio
-        load = (np.where(inside, np.sin(j * math.pi * x / length), 0.0) @ train.loads) / (
-            span.mass_per_length * length / 2
-        )
+    orders = np.arange(1, modes + 1)
+    omega = 2 * math.pi * span.first_frequency * orders**2
+    if rayleigh is None:
+        zeta = np.full(modes, span.damping_ratio)
+    else:
+        zeta = (rayleigh[0] / omega + rayleigh[1] * omega) / 2
+    # modal loads, (n_t, modes)
+    shapes = np.sin(np.pi * orders[None, None, :] * x[..., None] / length)
+    load = np.einsum("tk,tkj->tj", np.where(inside, train.loads, 0.0), shapes) / (
+        span.mass_per_length * length / 2
+    )
+    transitions = []
+    for w, z in zip(omega, zeta, strict=True):
         system = np.zeros((4, 4))
-        system[:2, :2] = [[0.0, 1.0], [-(omega**2), -2 * zeta * omega]]
+        system[:2, :2] = [[0.0, 1.0], [-(w**2), -2 * z * w]]
         system[1, 2] = 1.0  # the load p = p_i + s t
         system[2, 3] = 1.0
-        transition = scipy.linalg.expm(system * step)
-        state = np.zeros(2)
-        q = np.zeros_like(time)
-        v = np.zeros_like(time)
-        for i in range(time.size - 1):
-            slope = (load[i + 1] - load[i]) / step
-            state = (
-                transition[:2, :2] @ state + transition[:2, 2] * load[i] + transition[:2, 3] * slope
-            )
-            q[i + 1], v[i + 1] = state
-        phi = math.sin(j * math.pi / 2)
-        displacement += phi * q
-        acceleration += phi * (load - 2 * zeta * omega * v - omega**2 * q)
+        transitions.append(scipy.linalg.expm(system * step))
+    transition = np.array(transitions)  # (modes, 4, 4)
+    a11, a12 = transition[:, 0, 0], transition[:, 0, 1]
+    a21, a22 = transition[:, 1, 0], transition[:, 1, 1]
+    g1, h1 = transition[:, 0, 2], transition[:, 0, 3]
+    g2, h2 = transition[:, 1, 2], transition[:, 1, 3]
+    q = np.zeros_like(load)
+    v = np.zeros_like(load)
+    slope = np.diff(load, axis=0) / step
+    for i in range(time.size - 1):
+        q[i + 1] = a11 * q[i] + a12 * v[i] + g1 * load[i] + h1 * slope[i]
+        v[i + 1] = a21 * q[i] + a22 * v[i] + g2 * load[i] + h2 * slope[i]
+    phi = np.sin(orders * np.pi / 2)
+    displacement = q @ phi
+    acceleration = (load - 2 * zeta * omega * v - omega**2 * q) @ phi
     return displacement, acceleration
 
 
@@ -743,6 +756,69 @@ def _hslm_checks() -> tuple[list[Check], dict]:
             )
             curves["exact modal superposition"] = (fine, acceleration)
     return checks, curves
+
+
+def en1991_checks() -> tuple[list[Check], dict]:
+    """The EN 1991-2 check's passage on the paper's deck (its FE beam's modes to 700 Hz, the
+    static correction, the modes to the counting frequency for the acceleration) against the
+    exactly integrated superposition of the closed-form modes, with the same Rayleigh damping;
+    its static deflection against the point-load formula."""
+    from .en1991 import STEPS_PER_PERIOD, TIME_AFTER, check_damping, train_sweep
+
+    bridge = load_bridge("box-girder-36m")
+    model = beam_model(bridge)
+    damping, first, counting = check_damping(model, 0.01)
+    train = hslm_a(1)
+    speeds = np.array([50.0, 59.75, 80.0])  # 59.75 m/s: the resonance n_0 D = 3.32 x 18
+    sweep = train_sweep(
+        (model, train, speeds, damping, counting, bridge.geometry.track_eccentricity, np.array([]))
+    )
+    span = bridge.geometry.span_length
+    simple = SimpleSpan(span, first, bridge.section.mass_per_length, 0.01)
+    step = 1.0 / (STEPS_PER_PERIOD * counting) / 3
+    rayleigh = (damping.alpha, damping.beta)
+    checks = []
+    for index, speed in enumerate(speeds):
+        displacement, _ = exact_modal_superposition(
+            simple, train, speed, 9, step, rayleigh, TIME_AFTER
+        )
+        _, acceleration = exact_modal_superposition(
+            simple, train, speed, 3, step, rayleigh, TIME_AFTER
+        )
+        label = f"HSLM-A1 at {speed * 3.6:.0f} km/h on the paper's deck"
+        checks.append(
+            _relative(
+                f"{label}: peak mid-span deflection",
+                float(sweep.displacement[index]),
+                float(np.max(np.abs(displacement))),
+                "m",
+                HSLM_PASSAGE_TOLERANCE,
+            )
+        )
+        checks.append(
+            _relative(
+                f"{label}: peak mid-span acceleration (modes to {counting:.3g} Hz)",
+                float(sweep.midspan_acceleration[index]),
+                float(np.max(np.abs(acceleration))),
+                "m/s^2",
+                HSLM_PASSAGE_TOLERANCE,
+            )
+        )
+    stiffness = bridge.material.elastic_modulus * bridge.section.vertical_bending_inertia
+    heads = np.linspace(0.0, span + train.length, 20_000)
+    where = heads[:, None] - train.positions[None, :]
+    loads = np.where((where >= 0) & (where <= span), train.loads, 0.0)
+    static = float(np.max(point_load_deflection(span / 2, where, loads, span, stiffness)))
+    checks.append(
+        _relative(
+            "HSLM-A1's largest static mid-span deflection, P b x (L^2 - b^2 - x^2) / 6 L E I",
+            sweep.static_displacement,
+            static,
+            "m",
+            HSLM_PASSAGE_TOLERANCE,
+        )
+    )
+    return checks, {}
 
 
 QUASI_STATIC_TOLERANCE = 0.01
@@ -852,6 +928,16 @@ SECTIONS: tuple[Section, ...] = (
         _hslm_checks,
         "issue 12: 0.5 % on displacement and acceleration; the geometry to round-off",
         figure="time [s]|mid-span acceleration [m/s^2]",
+    ),
+    Section(
+        "The EN 1991-2 check's passage",
+        "The paper's 36 m deck in the check of railbridge.en1991 (its beam's modes, the static "
+        "correction, the modes up to the counting frequency for the acceleration, 60 steps a "
+        "period of it) against the closed-form simply supported modes' superposition integrated "
+        "exactly, with the same Rayleigh damping (1 % at n_0 and at 30 Hz); the static "
+        "deflection against Timoshenko and Gere's point-load formula.",
+        en1991_checks,
+        "issue 12: 0.5 %",
     ),
     Section(
         "The quasi-static design against Table 4",

@@ -28,6 +28,9 @@ hides a loss of accuracy.
   ``modal_vs_fe_relative_difference`` per history (with the deck acceleration counted to 30 Hz);
 - ``full_run_s``: ``run_scenario`` of the paper's n = 5 scenario (eight cars and the bridge), and
   with the modal bridge;
+- ``hslm_check``: the EN 1991-2 check (``railbridge check``) of one HSLM-A train over the speed
+  range of a 350 km/h line on the paper's bridge, one process, and the estimate for all ten
+  trains on all cores;
 - ``railbridge_run_s``: ``railbridge run paper-n5`` as a command in a fresh process (imports,
   both load models, the results folder with its figures, the report), wall time, and
   ``railbridge_run_peak_memory_mb`` its peak resident memory;
@@ -43,6 +46,7 @@ import argparse
 import dataclasses
 import importlib.util
 import json
+import os
 import resource
 import statistics
 import subprocess
@@ -284,6 +288,29 @@ def car_fast_vs_reference(fast: Any, reference: Any) -> float:
     return worst
 
 
+def hslm_check(quick: bool) -> dict[str, Any]:
+    """One HSLM-A train (A1) over the EN 1991-2 speed range of a 350 km/h line on the paper's
+    bridge (1 km/h steps, refined near the resonant speeds; 20 km/h with ``quick``), one
+    process, and the estimate of the whole check (ten trains on all cores) from it."""
+    from railbridge.axle_trains import hslm_a
+    from railbridge.bridge import load_bridge
+    from railbridge.en1991 import check_bridge
+
+    bridge = load_bridge("box-girder-36m")
+    step = (20.0 if quick else 1.0) / 3.6
+    started = time.perf_counter()
+    check = check_bridge(bridge, 350 / 3.6, speed_step=step, trains=[hslm_a(1)])
+    elapsed = time.perf_counter() - started
+    processes = os.cpu_count() or 1
+    return {
+        "speeds": int(check.sweeps[0].speeds.size),
+        "one_train_s": elapsed,
+        "per_passage_s": elapsed / check.sweeps[0].speeds.size,
+        "ten_trains_all_cores_estimate_s": 10 * elapsed / processes,
+        "processes": processes,
+    }
+
+
 def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
     """Measure; ``quick`` shortens the car run to one span, repeats once, and leaves out
     OpenSeesPy and most of the sweep."""
@@ -370,6 +397,7 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
             "speed_up": pool["scenarios_per_minute"] / single["scenarios_per_minute"],
         },
         "single_moving_force": None if quick else single_moving_force(scenario, repeat),
+        "hslm_check": hslm_check(quick),
         "bridge_steps": bridge_steps,
         "bridge_time_step_s": step,
         "bridge_steps_per_s": bridge_steps / fe.metadata["wall_time_s"],

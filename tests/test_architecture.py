@@ -39,7 +39,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     # 3: the models
     ("vehicles", "bridge"),
     # 4: the load models; the scenario that ties the models together
-    ("load_models", "scenario"),
+    ("load_models", "scenario", "en1991"),
     # 5
     ("assessment", "budget"),
     # 6: the chain

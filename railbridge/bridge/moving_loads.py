@@ -279,23 +279,28 @@ def element_load_vectors(
     positions = np.asarray(model.node_positions, dtype=float)
     span_length = float(positions[-1])
     number_of_elements = positions.size - 1
-    x = moving.position
-    on_span = (x >= 0.0) & (x <= span_length)
-    element = np.clip(np.searchsorted(positions, x, side="right") - 1, 0, number_of_elements - 1)
-    lengths = np.diff(positions)[element]
-    xi = np.clip((x - positions[element]) / lengths, 0.0, 1.0)
-    axis = axis_loads(moving) * on_span[..., np.newaxis]
-    vectors = np.zeros((*x.shape, _ELEMENT_DOFS))
+    x_all = moving.position
+    on_span = (x_all >= 0.0) & (x_all <= span_length)
+    # only the (step, load) pairs on the span are computed (a long train has most of its loads
+    # off a short span at any time); the rest stay zero
+    where = np.nonzero(on_span)
+    x = x_all[where]
+    element_on = np.clip(np.searchsorted(positions, x, side="right") - 1, 0, number_of_elements - 1)
+    lengths = np.diff(positions)[element_on]
+    xi_on = np.clip((x - positions[element_on]) / lengths, 0.0, 1.0)
+    axis = _axis_loads_at(moving, where)
+    vectors_on = np.zeros((x.size, _ELEMENT_DOFS))
     if scheme == "node":
         # the node the load is over: the nearest node; a load exactly half-way between two
         # nodes goes to the node ahead of it (larger x)
-        second = xi >= 0.5
+        second = xi_on >= 0.5
         for component in range(DOFS_PER_NODE):
-            vectors[..., component] = np.where(second, 0.0, axis[..., component])
-            vectors[..., DOFS_PER_NODE + component] = np.where(second, axis[..., component], 0.0)
-        xi = np.where(second, 1.0, 0.0)
+            vectors_on[:, component] = np.where(second, 0.0, axis[:, component])
+            vectors_on[:, DOFS_PER_NODE + component] = np.where(second, axis[:, component], 0.0)
+        xi_on = np.where(second, 1.0, 0.0)
     else:
         ell = lengths
+        xi = xi_on
         xi2, xi3 = xi**2, xi**3
         shape = (
             1.0 - 3.0 * xi2 + 2.0 * xi3,
@@ -309,25 +314,50 @@ def element_load_vectors(
             (6.0 * xi - 6.0 * xi2) / ell,
             3.0 * xi2 - 2.0 * xi,
         )
-        fy, fz = axis[..., _UY], axis[..., _UZ]
-        mx, my, mz = axis[..., _RX], axis[..., _RY], axis[..., _RZ]
+        fy, fz = axis[:, _UY], axis[:, _UZ]
+        mx, my, mz = axis[:, _RX], axis[:, _RY], axis[:, _RZ]
         a, b = 0, DOFS_PER_NODE
         # torsion (and axial, none here): linear shape functions
-        vectors[..., a + _RX] = (1.0 - xi) * mx
-        vectors[..., b + _RX] = xi * mx
+        vectors_on[:, a + _RX] = (1.0 - xi) * mx
+        vectors_on[:, b + _RX] = xi * mx
         # x-y plane, rz = +dv/dx: Fy through N, Mz through dN/dx
-        vectors[..., a + _UY] = shape[0] * fy + slope[0] * mz
-        vectors[..., a + _RZ] = shape[1] * fy + slope[1] * mz
-        vectors[..., b + _UY] = shape[2] * fy + slope[2] * mz
-        vectors[..., b + _RZ] = shape[3] * fy + slope[3] * mz
+        vectors_on[:, a + _UY] = shape[0] * fy + slope[0] * mz
+        vectors_on[:, a + _RZ] = shape[1] * fy + slope[1] * mz
+        vectors_on[:, b + _UY] = shape[2] * fy + slope[2] * mz
+        vectors_on[:, b + _RZ] = shape[3] * fy + slope[3] * mz
         # x-z plane, ry = -dw/dx: w = N1 uz_a - N2 ry_a + N3 uz_b - N4 ry_b, and the work of My
         # is My ry(x) = -My dw/dx
-        vectors[..., a + _UZ] = shape[0] * fz - slope[0] * my
-        vectors[..., a + _RY] = -shape[1] * fz + slope[1] * my
-        vectors[..., b + _UZ] = shape[2] * fz - slope[2] * my
-        vectors[..., b + _RY] = -shape[3] * fz + slope[3] * my
-    element = np.where(on_span, element, -1)
-    return element, xi, vectors
+        vectors_on[:, a + _UZ] = shape[0] * fz - slope[0] * my
+        vectors_on[:, a + _RY] = -shape[1] * fz + slope[1] * my
+        vectors_on[:, b + _UZ] = shape[2] * fz - slope[2] * my
+        vectors_on[:, b + _RY] = -shape[3] * fz + slope[3] * my
+    element = np.full(x_all.shape, -1)
+    element[where] = element_on
+    off = np.clip(
+        np.searchsorted(positions, x_all[~on_span], side="right") - 1, 0, number_of_elements - 1
+    )
+    xi_all = np.zeros(x_all.shape)
+    xi_all[~on_span] = np.clip(
+        (x_all[~on_span] - positions[off]) / np.diff(positions)[off], 0.0, 1.0
+    )
+    xi_all[where] = xi_on
+    vectors = np.zeros((*x_all.shape, _ELEMENT_DOFS))
+    vectors[where] = vectors_on
+    return element, xi_all, vectors
+
+
+def _axis_loads_at(moving: MovingLoads, where: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """:func:`axis_loads` at the (step, load) pairs ``where``: (n_pairs, 6)."""
+    loads = moving.loads[where]
+    eccentricity = moving.eccentricity[where[1]]
+    height = moving.height[where[1]]
+    result = np.zeros((loads.shape[0], DOFS_PER_NODE))
+    result[:, _UY] = loads[:, _SWAY]
+    result[:, _UZ] = loads[:, _BOUNCE]
+    result[:, _RX] = loads[:, _ROLL] + eccentricity * loads[:, _BOUNCE] - height * loads[:, _SWAY]
+    result[:, _RY] = loads[:, _PITCH]
+    result[:, _RZ] = loads[:, _YAW]
+    return result
 
 
 @dataclass(frozen=True, eq=False)

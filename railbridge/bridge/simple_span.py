@@ -154,6 +154,7 @@ def simple_span_passage(
     section: float | None = None,
     time_after: float = 0.0,
     time_step: float | None = None,
+    rayleigh: tuple[float, float] | None = None,
 ) -> SpanResponse:
     """The deflection and acceleration at a section while a train crosses at constant speed.
 
@@ -172,6 +173,9 @@ def simple_span_passage(
         How long the free vibration is followed after the last axle leaves [s].
     time_step : float, optional
         [s]; :data:`STEPS_PER_PERIOD` steps a period of the highest mode kept when None.
+    rayleigh : (float, float), optional
+        Rayleigh coefficients (alpha [1/s], beta [s]) instead of the span's damping ratio: mode
+        j damped by alpha + beta omega_j^2.
     """
     speed = number("speed", speed, "m/s", "positive")
     time_after = number("time_after", time_after, "s", "non_negative")
@@ -201,7 +205,10 @@ def simple_span_passage(
     for j in range(count):
         forces[:, j] = np.bincount(steps, weights * current, minlength=time.size)
         previous, current = current, twice_cosine * current - previous
-    damping = 2 * span.damping_ratio * omega
+    if rayleigh is None:
+        damping = 2 * span.damping_ratio * omega
+    else:
+        damping = float(rayleigh[0]) + float(rayleigh[1]) * omega**2
     for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
     q = np.empty_like(forces)
     v = np.empty_like(forces)

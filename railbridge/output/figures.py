@@ -48,7 +48,7 @@ def save_figure(figure: Figure, path: str | Path) -> Path:
     return Path(path)
 
 
-def _margins(
+def fixed_margins(
     figure: Figure,
     *,
     left: float = 1.0,
@@ -140,7 +140,7 @@ def plot_vehicle_modes(vehicle: Any, modes: Any, path: str | Path, count: int = 
     axes[-1][0].set_xlabel("x [m] (travel to the right)")
     axes[-1][1].set_xlabel("y [m]")
     axes[0][0].legend(fontsize=7, loc="upper right")
-    _margins(figure, left=0.7, top=0.35, hspace=0.55)
+    fixed_margins(figure, left=0.7, top=0.35, hspace=0.55)
     return save_figure(figure, path)
 
 
@@ -178,7 +178,7 @@ def plot_bridge_modes(
         axis.set_title(f"bridge mode {k + 1}: {frequencies[k]:.3f} Hz, {names[k]}", fontsize=9)
     axes[0].legend(fontsize=7, loc="upper right")
     axes[-1].set_xlabel("x along the span [m]")
-    _margins(figure, left=0.6, top=0.35, hspace=0.45)
+    fixed_margins(figure, left=0.6, top=0.35, hspace=0.45)
     return save_figure(figure, path)
 
 
@@ -210,7 +210,7 @@ def plot_vehicle_run(run: Any, path: str | Path, title: str = "") -> Path:
     axes[-1].set_xlabel("track position of the car's centre [m] (the bridge spans 0 to L)")
     if title:
         figure.suptitle(title, fontsize=10)
-    _margins(figure, hspace=0.25)
+    fixed_margins(figure, hspace=0.25)
     return save_figure(figure, path)
 
 
@@ -254,7 +254,7 @@ def plot_histories(
     axes[-1].set_xlabel("time [s]")
     if title:
         figure.suptitle(title, fontsize=10)
-    _margins(figure, hspace=0.25)
+    fixed_margins(figure, hspace=0.25)
     return save_figure(figure, path)
 
 
@@ -295,7 +295,7 @@ def plot_comparison(
     axis.legend(fontsize=7, ncol=2)
     if title:
         axis.set_title(title, fontsize=10)
-    _margins(figure)
+    fixed_margins(figure)
     return save_figure(figure, path)
 
 
@@ -321,7 +321,7 @@ def plot_envelopes(envelopes: dict[str, np.ndarray], path: str | Path, title: st
     axes[-1].set_xlabel("x along the span [m]")
     if title:
         figure.suptitle(title, fontsize=10)
-    _margins(figure, hspace=0.25)
+    fixed_margins(figure, hspace=0.25)
     return save_figure(figure, path)
 
 
@@ -358,7 +358,7 @@ def plot_amplification(
     axis.legend(fontsize=7, loc="lower right")
     if title:
         axis.set_title(title, fontsize=10)
-    _margins(figure, left=0.8, bottom=0.9, top=0.4)
+    fixed_margins(figure, left=0.8, bottom=0.9, top=0.4)
     return save_figure(figure, path)
 
 

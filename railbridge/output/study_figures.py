@@ -13,9 +13,9 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..quantities import display_scale
-from .figures import save_figure
+from .figures import fixed_margins, save_figure
 
-__all__ = ["plot_resonance_map"]
+__all__ = ["plot_bridge_check", "plot_resonance_map"]
 
 HALF_WAVES_FIGURE = "resonance_map_half_waves.png"
 SPEED_FIGURE = "resonance_map_speed.png"
@@ -145,3 +145,41 @@ def plot_resonance_map(resonance: Any, folder: str | Path, title: str = "") -> l
         )
         paths.append(save_figure(figure, folder / name))
     return paths
+
+
+def plot_bridge_check(check: Any, path: str | Path) -> Path:
+    """The EN 1991-2 check's figure: the peak deck acceleration and the mid-span deflection
+    against speed for each train, the acceleration limit, and the first resonant speed
+    n_0 D of each HSLM train marked.
+
+    Parameters
+    ----------
+    check : BridgeCheck
+        From :func:`railbridge.en1991.check_bridge`.
+    path : str or Path
+        PNG file.
+    """
+    figure = Figure(figsize=(9.0, 6.4))
+    top, bottom = figure.subplots(2, 1, sharex=True)
+    for index, sweep in enumerate(check.sweeps):
+        colour = f"C{index % 10}"
+        kmh = sweep.speeds * 3.6
+        top.plot(kmh, sweep.acceleration, lw=0.9, color=colour, label=sweep.train)
+        bottom.plot(kmh, 1e3 * sweep.displacement, lw=0.9, color=colour)
+        if sweep.resonant_speeds.size:
+            first = sweep.resonant_speeds[0] * 3.6
+            if kmh[0] <= first <= kmh[-1]:
+                top.axvline(first, color=colour, lw=0.5, ls=":")
+    top.axhline(check.acceleration_limit, color="k", lw=1.0, ls="--", label="EN 1990 limit")
+    top.set_ylabel("peak deck acceleration [m/s^2]")
+    bottom.set_ylabel("mid-span deflection [mm]")
+    bottom.set_xlabel("speed [km/h]")
+    top.legend(fontsize=6, ncol=4)
+    top.set_title(
+        f"{check.bridge}: n0 = {check.first_frequency:.3g} Hz, zeta = "
+        f"{100 * check.damping_ratio:.2g} %, modes to {check.counting_frequency:.3g} Hz "
+        f"(dotted: n0 D)",
+        fontsize=9,
+    )
+    fixed_margins(figure, hspace=0.2)
+    return save_figure(figure, path)

@@ -1,0 +1,322 @@
+"""The EN 1991-2 dynamic check of a bridge: every HSLM-A train over the speed range.
+
+EN 1991-2:2003, 6.4.6: the moving-force model of each train (:mod:`railbridge.axle_trains`)
+crosses the deck's modal model (:func:`railbridge.bridge.modal_passage.solve_modal_passage`,
+modes to 700 Hz with the static correction) at every speed from 40 m/s to 1.2 x the line speed
+(:func:`railbridge.codes.en1991_speed_range`, refined around the resonant speeds n_0 D / i);
+the deck's peak vertical acceleration over the span, of the modes up to max(30 Hz, 1.5 n_0,
+n_3) (EN 1990 A2.4.4.2.1: the modes counted, not a filter), is checked against 3.5 or 5 m/s^2; the
+mid-span deflection's dynamic enhancement phi'_dyn = max |y_dyn| / max |y_stat| - 1 (6.4.6.5)
+is set beside Phi_2 and Phi_3.
+
+Damping: the lower limit of Table 6.6 for the bridge type and span plus the additional damping
+of eq. (6.13) below 30 m (no vehicle-bridge interaction is modelled), applied as Rayleigh
+damping with that ratio at the first bending frequency and at the counting frequency
+max(30 Hz, 1.5 n_0, n_3) (below it between them, above it outside: the usual choice when a
+constant modal ratio is prescribed; railbridge's modal and FE models both take Rayleigh
+damping). The self weight is left out (the check is on the traffic's dynamic part).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .arguments import choice, number
+from .axle_trains import HSLM_A, AxleTrain, hslm_a, hslm_a_trains
+from .bridge.beam import BeamModel, beam_model
+from .bridge.damping import RayleighDamping, rayleigh_coefficients
+from .bridge.modal_passage import solve_modal_passage
+from .bridge.modes import beam_modes
+from .bridge.moving_loads import MovingLoads
+from .bridge.parameters import Bridge
+from .bridge.sections import Readings
+from .codes import (
+    BRIDGE_TYPES,
+    TRACK_FORMS,
+    en1990_acceleration_frequency,
+    en1990_deck_acceleration_limit,
+    en1991_additional_damping,
+    en1991_damping,
+    en1991_dynamic_analysis_required,
+    en1991_phi2,
+    en1991_phi3,
+    en1991_speed_range,
+)
+
+__all__ = ["BridgeCheck", "TrainSweep", "check_bridge", "check_damping", "train_sweep"]
+
+STEPS_PER_PERIOD = 60
+"""Steps per period of the counting frequency max(30 Hz, 1.5 n_0, n_3) [-]: a peak read on the
+step grid at most 1 - cos(pi / 60) = 0.14 % low, Newmark's period error (w h)^2 / 12 = 0.09 %
+(with the chain's 20 the peak deck acceleration was up to 2.8 % from the closed-form modes'
+at 80 m/s on the paper's span, with 40 up to 0.6 %)."""
+TIME_AFTER = 0.5
+"""How long the free vibration is followed after the last axle leaves [s]."""
+RESONANCE_ORDERS = (1, 2, 3, 4)
+"""The orders i of the resonant speeds n_0 D / i refined in the speed range."""
+
+
+@dataclass(frozen=True)
+class TrainSweep:
+    """One train over the speeds.
+
+    Parameters
+    ----------
+    train : str
+    speeds : numpy.ndarray
+        [m/s].
+    acceleration : numpy.ndarray
+        The peak vertical deck acceleration over the span (at the nodes) at each speed, of the
+        modes up to the counting frequency [m/s^2].
+    midspan_acceleration : numpy.ndarray
+        The same at mid-span (the node nearest) [m/s^2].
+    displacement : numpy.ndarray
+        The largest downward mid-span deflection at each speed [m] (a magnitude).
+    static_displacement : float
+        The largest static mid-span deflection under the train [m].
+    resonant_speeds : numpy.ndarray
+        n_0 D / i [m/s] (HSLM-A; empty for other trains).
+    """
+
+    train: str
+    speeds: np.ndarray
+    acceleration: np.ndarray
+    midspan_acceleration: np.ndarray
+    displacement: np.ndarray
+    static_displacement: float
+    resonant_speeds: np.ndarray
+
+    @property
+    def phi_dynamic(self) -> float:
+        """phi'_dyn = max |y_dyn| / max |y_stat| - 1 of the mid-span deflection [-]."""
+        return float(np.max(self.displacement) / self.static_displacement - 1.0)
+
+
+@dataclass(frozen=True)
+class BridgeCheck:
+    """An EN 1991-2 dynamic check.
+
+    Parameters
+    ----------
+    bridge : str
+    line_speed : float
+        [m/s].
+    first_frequency, counting_frequency : float
+        n_0 and max(30 Hz, 1.5 n_0, n_3) [Hz].
+    damping_ratio : float
+        Table 6.6 plus eq. (6.13) [-].
+    acceleration_limit : float
+        [m/s^2].
+    required : tuple of (bool, str)
+        Figure 6.9's answer and reason.
+    phi2, phi3 : float
+        The dynamic factors of 6.4.5.2 at the span [-].
+    sweeps : tuple of TrainSweep
+    """
+
+    bridge: str
+    line_speed: float
+    first_frequency: float
+    counting_frequency: float
+    damping_ratio: float
+    acceleration_limit: float
+    required: tuple[bool, str]
+    phi2: float
+    phi3: float
+    sweeps: tuple[TrainSweep, ...] = field(default_factory=tuple)
+
+    def governing(self, quantity: str = "acceleration") -> tuple[str, float, float]:
+        """(train, speed [m/s], value) of the largest ``quantity`` ("acceleration" or
+        "displacement") over every train and speed."""
+        best = max(self.sweeps, key=lambda s: float(np.max(getattr(s, quantity))))
+        values = getattr(best, quantity)
+        index = int(np.argmax(values))
+        return best.train, float(best.speeds[index]), float(values[index])
+
+    @property
+    def acceleration_passes(self) -> bool:
+        return self.governing("acceleration")[2] <= self.acceleration_limit
+
+    def summary(self) -> dict[str, Any]:
+        """Plain data (what ``check.json`` holds)."""
+        train, speed, value = self.governing("acceleration")
+        d_train, d_speed, d_value = self.governing("displacement")
+        return {
+            "bridge": self.bridge,
+            "line_speed_kmh": self.line_speed * 3.6,
+            "first_frequency_hz": self.first_frequency,
+            "counting_frequency_hz": self.counting_frequency,
+            "damping_ratio": self.damping_ratio,
+            "dynamic_analysis_required": self.required[0],
+            "dynamic_analysis_reason": self.required[1],
+            "deck_acceleration": {
+                "limit_m_s2": self.acceleration_limit,
+                "max_m_s2": value,
+                "train": train,
+                "speed_kmh": speed * 3.6,
+                "passes": value <= self.acceleration_limit,
+                "clause": "EN 1990 A2.4.4.2.1",
+            },
+            "midspan_deflection": {"max_m": d_value, "train": d_train, "speed_kmh": d_speed * 3.6},
+            "phi2": self.phi2,
+            "phi3": self.phi3,
+            "trains": {
+                s.train: {
+                    "max_acceleration_m_s2": float(np.max(s.acceleration)),
+                    "speed_at_max_acceleration_kmh": float(s.speeds[np.argmax(s.acceleration)])
+                    * 3.6,
+                    "max_displacement_m": float(np.max(s.displacement)),
+                    "speed_at_max_displacement_kmh": float(s.speeds[np.argmax(s.displacement)])
+                    * 3.6,
+                    "static_displacement_m": s.static_displacement,
+                    "phi_dynamic": s.phi_dynamic,
+                    "exceeds_phi2": 1.0 + s.phi_dynamic > self.phi2,
+                    "resonant_speeds_kmh": [float(v) * 3.6 for v in s.resonant_speeds],
+                }
+                for s in self.sweeps
+            },
+        }
+
+
+def check_damping(model: BeamModel, ratio: float) -> tuple[RayleighDamping, float, float]:
+    """The check's Rayleigh damping (``ratio`` at n_0 and at the counting frequency), n_0 and
+    the counting frequency max(30 Hz, 1.5 n_0, n_3) [Hz] of a beam."""
+    modes = beam_modes(model, 10)
+    bending = modes.family("vertical bending")
+    first = float(bending[0])
+    counting = en1990_acceleration_frequency(bending)
+    return rayleigh_coefficients(ratio, first, counting), first, counting
+
+
+def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
+    """One train over its speeds (in a worker): ``task`` is (model, train, speeds [m/s],
+    damping, counting frequency [Hz], track eccentricity [m], resonant speeds [m/s])."""
+    model, train, speeds, damping, counting, eccentricity, resonant = task
+    step = 1.0 / (STEPS_PER_PERIOD * counting)
+    nodes = model.node_positions
+    length = float(nodes[-1] - nodes[0])
+    readings = Readings.displacements(model, np.array([length / 2]), "uz")
+    # the nodes' vertical accelerations are those of the kept modes: q'' times the shapes' uz
+    vertical = np.array([model.dof(node, "uz") for node in range(1, nodes.size + 1)])
+    accelerations, displacements, midspan = [], [], []
+    middle = int(np.argmin(np.abs(nodes - length / 2)))
+    static = 0.0
+    for speed in speeds:
+        duration = (length + train.length) / speed + TIME_AFTER
+        time = np.arange(int(math.ceil(duration / step)) + 1) * step
+        moving = MovingLoads.constant_forces(
+            time, speed, train.positions, train.loads, eccentricity=eccentricity
+        )
+        response = solve_modal_passage(model, moving, step, damping=damping, gravity=0.0)
+        values = response.read(readings)
+        displacements.append(float(np.max(-values[:, 0])))
+        # EN 1990 A2.4.4.2.1: the modes up to the counting frequency (a truncation, not a filter)
+        kept = response.basis.modes.frequencies <= counting * (1.0 + 1e-9)
+        shapes = response.basis.modes.shapes[np.ix_(vertical, kept)]
+        counted = response.accelerations[:, kept] @ shapes.T
+        accelerations.append(float(np.max(np.abs(counted))))
+        midspan.append(float(np.max(np.abs(counted[:, middle]))))
+        if speed == speeds[0]:
+            stiffness, *_ = readings.matrices(None, 0.0)
+            flexibility = stiffness @ response.basis.flexibility
+            static = float(np.max(-response.element_loads.products(flexibility)[:, 0]))
+    return TrainSweep(
+        train=train.name,
+        speeds=np.asarray(speeds, dtype=float),
+        acceleration=np.array(accelerations),
+        midspan_acceleration=np.array(midspan),
+        displacement=np.array(displacements),
+        static_displacement=static,
+        resonant_speeds=resonant,
+    )
+
+
+def check_bridge(
+    bridge: Bridge,
+    line_speed: float,
+    *,
+    speed_step: float = 1.0 / 3.6,
+    trains: Sequence[AxleTrain] | None = None,
+    bridge_type: str = "prestressed concrete",
+    track: str = "ballasted",
+    damping_ratio: float | None = None,
+    processes: int = 1,
+    progress: Callable[[str], None] | None = None,
+) -> BridgeCheck:
+    """Every train (the ten HSLM-A by default) over the speed range of EN 1991-2 6.4.6.2.
+
+    Parameters
+    ----------
+    bridge : Bridge
+    line_speed : float
+        The maximum line speed [m/s].
+    speed_step : float
+        [m/s] (1 km/h by default), four times finer near the resonant speeds.
+    trains : sequence of AxleTrain, optional
+    bridge_type : str
+        For the damping of Table 6.6 (:data:`railbridge.codes.BRIDGE_TYPES`).
+    track : {"ballasted", "direct"}
+        For the acceleration limit.
+    damping_ratio : float, optional
+        Overrides Table 6.6 and eq. (6.13) [-].
+    processes : int
+        Trains in parallel [-].
+    progress : callable, optional
+        Receives a line per train.
+    """
+    choice("bridge_type", bridge_type, BRIDGE_TYPES)
+    choice("track", track, TRACK_FORMS)
+    line = number("line_speed", line_speed, "m/s", "positive")
+    span = bridge.geometry.span_length
+    ratio = (
+        en1991_damping(bridge_type, span) + en1991_additional_damping(span)
+        if damping_ratio is None
+        else number("damping_ratio", damping_ratio, "-", "fraction")
+    )
+    model = beam_model(bridge)
+    damping, first, counting = check_damping(model, ratio)
+    trains = tuple(hslm_a_trains() if trains is None else trains)
+    tasks = []
+    for train in trains:
+        number_ = int(train.name.removeprefix("HSLM-A")) if train.name.startswith("HSLM-A") else 0
+        resonant = (
+            np.array([first * HSLM_A[number_][1] / i for i in RESONANCE_ORDERS])
+            if number_ in HSLM_A and hslm_a(number_).name == train.name
+            else np.array([])
+        )
+        speeds = en1991_speed_range(line, step=speed_step, resonant_speeds=resonant)
+        tasks.append(
+            (model, train, speeds, damping, counting, bridge.geometry.track_eccentricity, resonant)
+        )
+    if processes > 1:
+        with ProcessPoolExecutor(processes) as pool:
+            sweeps = []
+            for sweep in pool.map(train_sweep, tasks):
+                sweeps.append(sweep)
+                if progress:
+                    progress(f"{sweep.train}: {sweep.speeds.size} speeds")
+    else:
+        sweeps = []
+        for task in tasks:
+            sweeps.append(train_sweep(task))
+            if progress:
+                progress(f"{sweeps[-1].train}: {sweeps[-1].speeds.size} speeds")
+    determinant = span  # a simply supported span: L_Phi = L (EN 1991-2 Table 6.2, case 5.1)
+    return BridgeCheck(
+        bridge=bridge.meta.name,
+        line_speed=line,
+        first_frequency=first,
+        counting_frequency=counting,
+        damping_ratio=ratio,
+        acceleration_limit=en1990_deck_acceleration_limit(track),
+        required=en1991_dynamic_analysis_required(line, span, first),
+        phi2=en1991_phi2(determinant),
+        phi3=en1991_phi3(determinant),
+        sweeps=tuple(sweeps),
+    )

@@ -1,0 +1,120 @@
+"""The EN 1991-2 procedure and the HSLM check of a bridge, against independent references.
+
+Oracles: the clause values by hand (Table 6.6, the speed range of 6.4.6.2, the branches of
+Figure 6.9); the check's passage on the paper's 36 m deck (its FE beam's modes, the static
+correction) against a modal superposition of the closed-form simply supported modes integrated
+exactly (:func:`railbridge.verification.exact_modal_superposition`, independent of the
+production path), mid-span displacement and acceleration within 0.5 % (issue 12's target); its
+static deflection against the point-load formula of Timoshenko and Gere.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from railbridge.axle_trains import hslm_a
+from railbridge.bridge import beam_model, load_bridge
+from railbridge.codes import (
+    en1991_additional_damping,
+    en1991_damping,
+    en1991_dynamic_analysis_required,
+    en1991_speed_range,
+)
+from railbridge.en1991 import check_bridge, check_damping
+from railbridge.errors import ParameterError
+from railbridge.verification import en1991_checks
+
+TOLERANCE = 0.005
+"""Issue 12: displacement and acceleration within 0.5 %."""
+
+
+def test_table_6_6_damping():
+    assert en1991_damping("prestressed concrete", 36.0) == pytest.approx(0.010)
+    assert en1991_damping("steel", 10.0) == pytest.approx(0.0175)  # 0.5 + 0.125 x 10 %
+    assert en1991_damping("reinforced concrete", 5.0) == pytest.approx(0.0255)  # 1.5 + 0.07 x 15
+    assert en1991_damping("composite", 25.0) == pytest.approx(0.005)
+    with pytest.raises(ParameterError, match="bridge_type must be one of"):
+        en1991_damping("timber", 10.0)
+
+
+def test_additional_damping_vanishes_from_30_m():
+    assert en1991_additional_damping(30.0) == 0.0
+    assert en1991_additional_damping(40.0) == 0.0
+    assert 0.0 < en1991_additional_damping(10.0) < 0.01
+    # continuous towards 30 m (the formula reaches zero just below it)
+    assert en1991_additional_damping(29.0) < 2e-4
+
+
+def test_speed_range():
+    speeds = en1991_speed_range(300 / 3.6, step=10 / 3.6, resonant_speeds=[60.0])
+    assert speeds[0] == pytest.approx(40.0)
+    assert speeds[-1] == pytest.approx(1.2 * 300 / 3.6)
+    assert np.all(np.diff(speeds) > 0)
+    near = speeds[(speeds > 57.0) & (speeds < 63.0)]
+    assert np.max(np.diff(near)) <= 10 / 3.6 / 4 + 1e-9
+    with pytest.raises(ParameterError, match="below the range's start of 40 m/s"):
+        en1991_speed_range(30.0, step=1.0)
+
+
+def test_figure_6_9_branches():
+    required, reason = en1991_dynamic_analysis_required(300 / 3.6, 36.0, 3.3)
+    assert required and "> 200 km/h" in reason
+    required, reason = en1991_dynamic_analysis_required(160 / 3.6, 36.0, 3.3)
+    assert not required and "within the limits of Figure 6.10" in reason
+    required, reason = en1991_dynamic_analysis_required(160 / 3.6, 36.0, 8.0)
+    assert required and "outside the limits" in reason
+    required, _ = en1991_dynamic_analysis_required(160 / 3.6, 36.0, 8.0, continuous=True)
+    assert not required
+
+
+@pytest.fixture(scope="module")
+def paper_deck():
+    bridge = load_bridge("box-girder-36m")
+    model = beam_model(bridge)
+    damping, first, counting = check_damping(model, 0.01)
+    return bridge, model, damping, first, counting
+
+
+def test_the_check_passage_equals_an_exact_modal_superposition():
+    # the verification manual's section: mid-span deflection and acceleration at three speeds
+    # (one resonant) and the static deflection, each within 0.5 %
+    checks, _ = en1991_checks()
+    assert len(checks) == 7
+    for check in checks:
+        assert check.tolerance == TOLERANCE
+        assert check.passed, (check.name, check.measured, check.expected)
+
+
+def test_check_bridge_reports_the_governing_train(paper_deck):
+    bridge = paper_deck[0]
+    check = check_bridge(bridge, 250 / 3.6, speed_step=30 / 3.6, trains=[hslm_a(1), hslm_a(4)])
+    summary = check.summary()
+    assert summary["dynamic_analysis_required"] is True
+    assert summary["damping_ratio"] == pytest.approx(0.010)  # prestressed, 36 m: no dzeta
+    train, speed, value = check.governing("acceleration")
+    assert summary["deck_acceleration"]["max_m_s2"] == value
+    assert value == max(summary["trains"][t]["max_acceleration_m_s2"] for t in summary["trains"])
+    assert summary["deck_acceleration"]["passes"] == (value <= 3.5)
+    # the speeds reach 1.2 x 250 km/h and are refined around A1's resonance n_0 D = 215 km/h
+    a1 = check.sweeps[0]
+    assert a1.speeds[-1] == pytest.approx(1.2 * 250 / 3.6)
+    assert np.any(np.abs(a1.speeds - a1.resonant_speeds[0]) < 0.5)
+
+
+def test_the_check_command_writes_its_folder(tmp_path, capsys):
+    import json
+
+    from railbridge.cli import main
+
+    output = tmp_path / "check"
+    argv = ["--quiet", "check", "box-girder-36m", "--line-speed-kmh", "150"]
+    status = main([*argv, "--speed-step-kmh", "40", "--trains", "A1", "--output", str(output)])
+    assert status == 0
+    summary = json.loads((output / "check.json").read_text())
+    assert set(summary["trains"]) == {"HSLM-A1"}
+    assert (output / "check.png").stat().st_size > 0
+    assert "deck acceleration: max" in capsys.readouterr().out
+    assert main([*argv, "--trains", "B2", "--output", str(tmp_path / "bad")]) == 2
+    assert "--trains: 'B2' is not an HSLM-A train" in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists()
