@@ -409,7 +409,7 @@ class ElementLoads:
         from scipy.sparse import csr_matrix
 
         steps, loads = np.nonzero(self.element >= 0)
-        dofs = self.dofs[steps, loads].ravel()
+        dofs = self.model.element_dofs(self.element[steps, loads]).ravel()
         values = self.vectors[steps, loads].ravel()
         rows = np.repeat(steps, self.vectors.shape[-1])
         shape = (self.number_of_times, self.model.number_of_dofs)
