@@ -62,6 +62,7 @@ __all__ = [
     "response_loads",
     "run_sections",
     "slowest_decay_time",
+    "steady_state_against_response",
 ]
 
 
@@ -420,6 +421,38 @@ def response_loads(
     )
 
 
+def steady_state_against_response(
+    vehicle,
+    direction: str,
+    right_phase: float,
+    column: int,
+    frequency: float,
+    *,
+    run_in: float,
+    gravity: float = STANDARD_GRAVITY,
+    sampling: str = "wheel",
+    wavelength: float | None = None,
+) -> tuple[complex, complex]:
+    """The Exudyn run's fitted steady-state phasor of condensed load ``column`` under a 1 mm
+    harmonic undulation at 20 m/s, and the linear model's frequency response (both complex)."""
+    wavelength = RESPONSE_SPEED / frequency if wavelength is None else wavelength
+    irregularity = harmonic_rails(direction, wavelength, right_phase)
+    run = run_on_rigid_deck(
+        vehicle,
+        irregularity,
+        speed=RESPONSE_SPEED,
+        start=0.0,
+        end=RESPONSE_RECORDED,
+        gravity=gravity,
+        options=RunOptions(
+            run_in=run_in, initial_state="rest", time_step=RESPONSE_STEP, sampling=sampling
+        ),
+    )
+    simulated = fitted_phasor(run.time, run.condensed_loads()[:, column], frequency)
+    expected = response_loads(vehicle, irregularity, frequency, run.position[0], sampling)[column]
+    return simulated, expected
+
+
 def _response_checks() -> tuple[list[Check], dict]:
     car = load_vehicle("xia-passenger-car")
     run_in = RESPONSE_RUN_IN * slowest_decay_time(car) * RESPONSE_SPEED
@@ -436,18 +469,9 @@ def _response_checks() -> tuple[list[Check], dict]:
         ("vertical", math.pi, "roll moment", 2, 0.645),
     )
     for direction, right_phase, label, column, frequency in cases:
-        irregularity = harmonic_rails(direction, RESPONSE_SPEED / frequency, right_phase)
-        run = run_on_rigid_deck(
-            car,
-            irregularity,
-            speed=RESPONSE_SPEED,
-            start=0.0,
-            end=RESPONSE_RECORDED,
-            gravity=STANDARD_GRAVITY,
-            options=RunOptions(run_in=run_in, initial_state="rest", time_step=RESPONSE_STEP),
+        simulated, expected = steady_state_against_response(
+            car, direction, right_phase, column, frequency, run_in=run_in
         )
-        simulated = fitted_phasor(run.time, run.condensed_loads()[:, column], frequency)
-        expected = response_loads(car, irregularity, frequency, run.position[0], "wheel")[column]
         checks.append(
             Check(
                 f"{label} at {frequency} Hz: complex amplitude",

@@ -21,6 +21,7 @@ from railbridge.verification import (
     harmonic_rails,
     response_loads,
     slowest_decay_time,
+    steady_state_against_response,
 )
 
 FREQUENCY_RESPONSE_TOLERANCE = 0.01
@@ -64,18 +65,9 @@ CASES = [
 def test_steady_state_equals_frequency_response(
     car, gravity, run_in, direction, right_phase, name, column, frequency
 ):
-    irregularity = harmonic(direction, SPEED / frequency, right_phase)
-    run = run_on_rigid_deck(
-        car,
-        irregularity,
-        speed=SPEED,
-        start=0.0,
-        end=RECORDED,
-        gravity=gravity,
-        options=RunOptions(run_in=run_in, initial_state="rest", time_step=STEP),
+    simulated, expected = steady_state_against_response(
+        car, direction, right_phase, column, frequency, run_in=run_in, gravity=gravity
     )
-    simulated = fitted_phasor(run.time, run.condensed_loads()[:, column], frequency)
-    expected = reference_loads(car, irregularity, frequency, run.position[0], "wheel")[column]
     assert abs(simulated - expected) <= FREQUENCY_RESPONSE_TOLERANCE * abs(expected), (
         name,
         frequency,
