@@ -13,25 +13,34 @@ at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart), N 
 the head, and the rear half the mirror image of the front: 2 N + 14 axles over
 37.525 + (N + 2) D m, all of load P.
 
-Pure numpy.
+Real trains are files in ``models/axle_trains/`` (:func:`load_axle_train`), each citing its
+source in ``[meta]``: groups of axles that follow one another (``[[group]]``: ``axles`` from the
+group's first axle [m], ``load`` or ``loads`` [N], repeated ``count`` times every ``pitch`` [m],
+``gap`` [m] to the next group's first axle).
+
+Numpy and the parameter files.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from .arguments import integer, number
 from .errors import ParameterError
+from .parameters import Meta, Parameters, build_table, quantity, read_toml, resolve
 
 __all__ = [
     "HSLM_A",
     "HSLM_A_SOURCE",
+    "AxleGroup",
     "AxleTrain",
     "hslm_a",
     "hslm_a_trains",
     "hslm_resonant_speeds",
+    "load_axle_train",
 ]
 
 HSLM_A: dict[int, tuple[int, float, float, float]] = {
@@ -171,3 +180,95 @@ def hslm_resonant_speeds(
     if not orders or any(not isinstance(i, int) or i < 1 for i in orders):
         raise ParameterError(f"orders must be integers >= 1 [-], got {orders!r}")
     return np.array([frequency * coach / i for i in orders])
+
+
+@dataclass(frozen=True, slots=True)
+class AxleGroup(Parameters):
+    """Axles that follow one another in a train file (``[[group]]``).
+
+    Parameters
+    ----------
+    axles : tuple of float
+        Positions from the group's first axle, ascending, the first 0 [m].
+    load : float, optional
+        Every axle's load [N] (or ``loads``).
+    loads : tuple of float, optional
+        Each axle's load [N].
+    count : int
+        How many such groups in a row [-].
+    pitch : float
+        From one repeated group's first axle to the next's [m] (``count`` > 1).
+    gap : float
+        From the (last repeated) group's last axle to the next group's first [m].
+    """
+
+    axles: tuple[float, ...] = quantity("m", "non_negative", bounds=(0.0, 1000.0))
+    load: float | None = quantity("N", default=None, bounds=(1e3, 1e6), usual=(5e4, 3.5e5))
+    loads: tuple[float, ...] | None = quantity(
+        "N", default=None, bounds=(1e3, 1e6), usual=(5e4, 3.5e5)
+    )
+    count: int = quantity("-", default=1, bounds=(1, 200))
+    pitch: float = quantity("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
+    gap: float = quantity("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
+
+    def _check(self) -> None:
+        if (
+            not self.axles
+            or self.axles[0] != 0.0
+            or any(b < a for a, b in zip(self.axles, self.axles[1:], strict=False))
+        ):
+            raise ParameterError(
+                f"AxleGroup.axles must start at 0 and not decrease [m], got {list(self.axles)}"
+            )
+        if (self.load is None) == (self.loads is None):
+            raise ParameterError("AxleGroup: give exactly one of 'load' and 'loads' [N]")
+        if self.loads is not None and len(self.loads) != len(self.axles):
+            raise ParameterError(
+                f"AxleGroup.loads must give one load per axle ({len(self.axles)}), got "
+                f"{len(self.loads)} [N]"
+            )
+        if self.count > 1 and self.pitch < self.axles[-1]:
+            raise ParameterError(
+                f"AxleGroup.pitch = {self.pitch} m is shorter than the group ({self.axles[-1]} m): "
+                f"the repeated groups would overlap [m]"
+            )
+
+    def axle_loads(self) -> list[float]:
+        """Each axle's load [N]."""
+        return list(self.loads) if self.loads is not None else [self.load] * len(self.axles)
+
+
+def load_axle_train(name_or_path: str | Path) -> AxleTrain:
+    """A train of axle loads from ``models/axle_trains`` by catalogue name, or from a file.
+
+    Raises
+    ------
+    ParameterError
+        Naming the file, the group and the key.
+    """
+    path = resolve("axle_trains", name_or_path)
+    document = read_toml(path)
+    for key in document:
+        if key not in ("meta", "group"):
+            raise ParameterError(
+                f"{path}: unknown table [{key}] (a train has [meta] and [[group]])"
+            )
+    if "meta" not in document:
+        raise ParameterError(f"{path}: missing table [meta]")
+    meta = build_table(Meta, document["meta"], path, "meta")
+    groups = document.get("group")
+    if not isinstance(groups, list) or not groups:
+        raise ParameterError(f"{path}: a train needs at least one [[group]] of axles")
+    positions: list[float] = []
+    loads: list[float] = []
+    cursor = 0.0
+    for number_, table in enumerate(groups, start=1):
+        group = build_table(AxleGroup, table, path, f"group {number_}")
+        for repeat in range(group.count):
+            start = cursor + repeat * group.pitch
+            positions.extend(start + x for x in group.axles)
+            loads.extend(group.axle_loads())
+        cursor = positions[-1] + group.gap
+    return AxleTrain(
+        name=meta.name, positions=np.array(positions), loads=np.array(loads), source=meta.source
+    )

@@ -36,7 +36,15 @@ __all__ = ["console", "main"]
 DEFAULT_OUTPUT = Path("results")
 """Parent of the default output folders, ``results/<scenario or study name>``."""
 
-MODEL_KINDS = ("vehicles", "bridges", "trains", "irregularities", "scenarios", "studies")
+MODEL_KINDS = (
+    "vehicles",
+    "bridges",
+    "trains",
+    "axle_trains",
+    "irregularities",
+    "scenarios",
+    "studies",
+)
 """The folders of ``models/`` that ``railbridge models`` lists."""
 
 EXIT_DONE, EXIT_FAILED_SCENARIOS, EXIT_BAD_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
@@ -114,7 +122,7 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from .axle_trains import hslm_a
+    from .axle_trains import hslm_a, load_axle_train
     from .bridge import load_bridge
     from .en1991 import check_bridge
     from .output.study_figures import plot_bridge_check
@@ -124,13 +132,18 @@ def _check(args: argparse.Namespace) -> int:
     check_output_folder(output)
     trains = None
     if args.trains:
-        names = [name.strip().upper().removeprefix("HSLM-") for name in args.trains.split(",")]
-        numbers = []
-        for name in names:
-            if not (name.startswith("A") and name[1:].isdigit()):
-                raise ParameterError(f"--trains: {name!r} is not an HSLM-A train (A1 ... A10)")
-            numbers.append(int(name[1:]))
-        trains = [hslm_a(k) for k in numbers]
+        trains = []
+        for name in (part.strip() for part in args.trains.split(",")):
+            short = name.upper().removeprefix("HSLM-")
+            if short.startswith("A") and short[1:].isdigit():
+                trains.append(hslm_a(int(short[1:])))
+            elif name in catalogue("axle_trains") or name.endswith(".toml"):
+                trains.append(load_axle_train(name))
+            else:
+                raise ParameterError(
+                    f"--trains: {name!r} is neither an HSLM-A train (A1 ... A10) nor a train "
+                    f"of axle loads (bundled: {', '.join(catalogue('axle_trains'))})"
+                )
     logger.info(
         f"railbridge {__version__}: EN 1991-2 check of {bridge.meta.name!r} at "
         f"{args.line_speed_kmh:g} km/h -> {output}"
@@ -325,7 +338,10 @@ def _parser() -> argparse.ArgumentParser:
         "--line-speed-kmh", type=float, required=True, help="maximum line speed [km/h]"
     )
     check.add_argument("--speed-step-kmh", type=float, default=1.0, help="speed step [km/h]")
-    check.add_argument("--trains", help="HSLM-A trains, e.g. A1,A4 (default: all ten)")
+    check.add_argument(
+        "--trains",
+        help="HSLM-A trains and trains of axle loads, e.g. A1,A4,ice2 (default: the ten HSLM-A)",
+    )
     check.add_argument(
         "--bridge-type",
         default="prestressed concrete",

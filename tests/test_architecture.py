@@ -30,12 +30,11 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "codes",
         "loads",
         "resonance",
-        "axle_trains",
     ),
     # 1: parameter files; the shared Exudyn sequence
     ("parameters", "simulation"),
     # 2
-    ("irregularities",),
+    ("irregularities", "axle_trains"),
     # 3: the models
     ("vehicles", "bridge"),
     # 4: the load models; the scenario that ties the models together

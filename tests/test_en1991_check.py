@@ -116,5 +116,5 @@ def test_the_check_command_writes_its_folder(tmp_path, capsys):
     assert (output / "check.png").stat().st_size > 0
     assert "deck acceleration: max" in capsys.readouterr().out
     assert main([*argv, "--trains", "B2", "--output", str(tmp_path / "bad")]) == 2
-    assert "--trains: 'B2' is not an HSLM-A train" in capsys.readouterr().err
+    assert "--trains: 'B2' is neither an HSLM-A train" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()

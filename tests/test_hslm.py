@@ -125,3 +125,37 @@ def test_the_sweep_script_refuses_a_bad_range(load_script, capsys):
     argv = ["--span", "20", "--frequency", "5", "--mass-per-length", "15000", "--damping", "0.01"]
     assert script.main([*argv, "--speeds-kmh", "300:200:1"]) == 2
     assert "--speeds-kmh must have 0 < START <= STOP" in capsys.readouterr().err
+
+
+REAL_TRAINS = {
+    # name: (axles, first to last axle [m], total load [kN]) as published with each source
+    "ice2": (56, 350.52, 6936.0),
+    "talgo-350": (40, 356.05, 6800.0),
+    "ave-s100": (52, 393.31, 8429.2),
+    "ave-s103": (32, 193.30, 4737.6),
+}
+"""The real trains' totals: ICE 2 and Talgo 350 from IAPF Annex C (via xcfem), AVE S-100 from
+caldintav's list, AVE S-103 from Goicolea (2014) (the research notes of shared/CODES.md)."""
+
+
+@pytest.mark.parametrize("name", sorted(REAL_TRAINS))
+def test_real_trains_have_their_published_axles_length_and_weight(name):
+    from railbridge.axle_trains import load_axle_train
+
+    train = load_axle_train(name)
+    axles, length, weight = REAL_TRAINS[name]
+    assert train.number_of_axles == axles
+    assert train.length == pytest.approx(length, abs=0.01)
+    assert train.total_load == pytest.approx(weight * 1e3, rel=1e-4)
+    assert train.source
+
+
+def test_a_bad_axle_group_is_refused_by_name(tmp_path):
+    from railbridge.axle_trains import load_axle_train
+
+    path = tmp_path / "bad.toml"
+    path.write_text(
+        '[meta]\nname = "bad"\nsource = "test"\n[[group]]\naxles = [0.0, 3.0]\nloads = [1e5]\n'
+    )
+    with pytest.raises(ParameterError, match=r"bad.toml.*one load per axle"):
+        load_axle_train(path)

@@ -25,6 +25,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from railbridge.axle_trains import load_axle_train
 from railbridge.bridge.parameters import load_bridge
 from railbridge.budget import check_budget, estimate
 from railbridge.cli import EXIT_BAD_INPUT, EXIT_DONE, EXIT_FAILED_SCENARIOS, EXIT_INTERRUPTED
@@ -49,6 +50,7 @@ LOADERS = {
     "irregularities": load_irregularities,
     "studies": load_spec,
     "published": load_published,
+    "axle_trains": load_axle_train,
 }
 BUNDLED = sorted(
     [*models_directory().glob("*/*.toml"), *(TESTS / "data" / "study").glob("*/*.toml")]
