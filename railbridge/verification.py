@@ -22,7 +22,7 @@ import numpy as np
 import scipy.linalg
 
 from .analysis import run_scenario
-from .axle_trains import hslm_a, hslm_a_trains
+from .axle_trains import HSLM_A, hslm_a, hslm_a_trains
 from .bridge import bridge_rayleigh, exudyn_beam_modes, rayleigh_damping_ratio, solve_static
 from .bridge.beam import BeamModel, beam_model
 from .bridge.modes import beam_modes
@@ -782,6 +782,34 @@ def _hslm_checks() -> tuple[list[Check], dict]:
     return checks, curves
 
 
+DER_TOLERANCE = 0.05
+"""DER (a simplified method) against the time integration of the first mode at resonance: an
+approximation; the test records the measured band."""
+
+
+def _der_checks() -> tuple[list[Check], dict]:
+    from .bridge.simple_span import der_acceleration
+
+    checks = []
+    for number in sorted(HSLM_A):
+        train = hslm_a(number)
+        speed = HSLM_SPAN.first_frequency * HSLM_A[number][1]
+        integrated = float(
+            np.max(np.abs(simple_span_passage(HSLM_SPAN, train, speed, modes=1).acceleration))
+        )
+        checks.append(
+            _relative(
+                f"HSLM-A{number} at its resonance n_0 D = {speed * 3.6:.0f} km/h: DER against "
+                f"the first mode's time integration",
+                der_acceleration(HSLM_SPAN, train, speed),
+                integrated,
+                "m/s^2",
+                DER_TOLERANCE,
+            )
+        )
+    return checks, {}
+
+
 def en1991_checks() -> tuple[list[Check], dict]:
     """The EN 1991-2 check's passage on the paper's deck (its FE beam's modes to 700 Hz, the
     static correction, the modes to the counting frequency for the acceleration) against the
@@ -952,6 +980,15 @@ SECTIONS: tuple[Section, ...] = (
         _hslm_checks,
         "issue 12: 0.5 % on displacement and acceleration; the geometry to round-off",
         figure="time [s]|mid-span acceleration [m/s^2]",
+    ),
+    Section(
+        "DER, the simplified method, against the time integration",
+        "The DER estimate of the peak mid-span acceleration at resonance (ERRI D214, EN 1991-2 "
+        "Annex E; the formula of shared/CODES.md) against Newmark's recurrence on the first "
+        "closed-form mode of the 20 m, 5 Hz, 15 t/m, 1 % span, each HSLM-A train at v = n_0 D.",
+        _der_checks,
+        "5 %: DER is an approximation (measured +1.2 to +3.6 % here; -2.5 to +4.7 % on a 30 m "
+        "span, and zero where the span cancels the excitation: tests/test_hslm.py)",
     ),
     Section(
         "The EN 1991-2 check's passage",

@@ -18,6 +18,7 @@ Oracles:
 from __future__ import annotations
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -159,3 +160,33 @@ def test_a_bad_axle_group_is_refused_by_name(tmp_path):
     )
     with pytest.raises(ParameterError, match=r"bad.toml.*one load per axle"):
         load_axle_train(path)
+
+
+DER_TOLERANCE = 0.05
+"""DER against the first mode's time integration at resonance: measured +1.2 to +3.6 % on the
+20 m span and -2.5 to +4.7 % on the 30 m one (an approximation, mostly on the safe side)."""
+CANCELLATION = 0.01
+"""Below this aggressiveness A(L / lambda) the span cancels the train's excitation at resonance
+(L / lambda = 1.5 for HSLM-A3 on 30 m: A = 0, DER = 0)."""
+
+
+@pytest.mark.parametrize("span", [SPAN, SimpleSpan(30.0, 4.0, 20_000.0, 0.015)], ids=["20m", "30m"])
+def test_der_against_the_time_integration_at_resonance(span):
+    from railbridge.bridge.simple_span import der_acceleration
+
+    peaks = {}
+    for number in sorted(HSLM_A):
+        train = hslm_a(number)
+        speed = span.first_frequency * HSLM_A[number][1]  # v = n_0 D
+        integrated = np.max(np.abs(simple_span_passage(span, train, speed, modes=1).acceleration))
+        peaks[number] = (der_acceleration(span, train, speed), integrated)
+    largest = max(integrated for _, integrated in peaks.values())
+    for number, (estimate, integrated) in peaks.items():
+        ratio = span.span_length / HSLM_A[number][1]
+        aggressiveness = abs(math.cos(math.pi * ratio) / ((2 * ratio) ** 2 - 1))
+        if aggressiveness < CANCELLATION:
+            # DER says the span cancels the excitation; the time integration's peak (entry and
+            # exit alone) is then a small fraction of the other trains'
+            assert estimate <= 0.1 * largest and integrated <= 0.1 * largest, number
+        else:
+            assert estimate == pytest.approx(integrated, rel=DER_TOLERANCE), number

@@ -29,7 +29,13 @@ from ..codes import en1990_acceleration_frequency
 from ..errors import ParameterError
 from .modal_passage import newmark_filter
 
-__all__ = ["SimpleSpan", "SpanResponse", "point_load_deflection", "simple_span_passage"]
+__all__ = [
+    "SimpleSpan",
+    "SpanResponse",
+    "der_acceleration",
+    "point_load_deflection",
+    "simple_span_passage",
+]
 
 STEPS_PER_PERIOD = 80
 """Time steps per period of the highest mode kept [-]: Newmark's period error (w h)^2 / 12 is
@@ -234,3 +240,45 @@ def simple_span_passage(
         modes=count,
         static_correction=correction,
     )
+
+
+def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
+    """The DER estimate (decomposition of the excitation at resonance; ERRI D214, EN 1991-2
+    Annex E) of the peak mid-span acceleration of a simply supported span's first mode [m/s^2]:
+
+        a = 4 / (pi m) A(L / lambda) G(lambda),  lambda = V / n_0,
+        A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
+        G = max_k (1 - exp(-2 pi zeta x_k / lambda)) / (zeta x_k)
+                  sqrt((sum_(i<=k) P_i cos(2 pi x_i / lambda))^2 + (sum_(i<=k) P_i sin(...))^2),
+
+    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0), as in
+    shared/CODES.md. A screening estimate beside the time integration: against the first mode's
+    time integration at the resonant speeds of HSLM-A it was -2.5 to +4.7 % (mostly high) on
+    two spans, and zero where the span cancels the excitation (A = 0 at L / lambda = 1.5:
+    the integration then gives a small peak from the train's entry and exit; tests/test_hslm.py).
+
+    Parameters
+    ----------
+    span : SimpleSpan
+    train : AxleTrain
+    speed : float
+        [m/s].
+    """
+    speed = number("speed", speed, "m/s", "positive")
+    wavelength = speed / span.first_frequency
+    ratio = span.span_length / wavelength
+    if abs(2 * ratio - 1) < 1e-9:
+        aggressiveness = math.pi / 4  # the limit of A at L / lambda = 1 / 2
+    else:
+        aggressiveness = abs(math.cos(math.pi * ratio) / ((2 * ratio) ** 2 - 1))
+    x, loads, zeta = train.positions, train.loads, span.damping_ratio
+    angle = 2 * np.pi * x / wavelength
+    cosine, sine = np.cumsum(loads * np.cos(angle)), np.cumsum(loads * np.sin(angle))
+    safe = np.where(x > 0, x, 1.0)
+    decay = np.where(
+        x > 0,
+        (1 - np.exp(-2 * np.pi * zeta * safe / wavelength)) / (zeta * safe),
+        2 * np.pi / wavelength,
+    )
+    spectrum = float(np.max(decay * np.hypot(cosine, sine)))
+    return 4.0 / (math.pi * span.mass_per_length) * aggressiveness * spectrum
