@@ -39,6 +39,7 @@ __all__ = [
     "DEFAULT_MEMORY_WARNING_GB",
     "Estimate",
     "check_budget",
+    "check_eigen_analysis",
     "estimate",
     "memory_limits",
 ]
@@ -229,10 +230,36 @@ def estimate(scenario: Scenario, *, extent: str = "wheels") -> Estimate:
         bridge_dofs=dofs,
         memory={
             "car runs": float(car_memory),
-            "eigen-analysis": float(DENSE_EIGEN_COPIES * dofs**2 * BYTES_PER_NUMBER),
+            "eigen-analysis": _eigen_memory(dofs),
             "passage": float(passage + loads),
         },
     )
+
+
+def _eigen_memory(dofs: int) -> float:
+    """The dense eigen-analysis of ``dofs`` DOFs [bytes]."""
+    return float(DENSE_EIGEN_COPIES * dofs**2 * BYTES_PER_NUMBER)
+
+
+def check_eigen_analysis(bridge, *, where: str = "bridge") -> float:
+    """Refuse a bridge whose dense eigen-analysis would exceed the memory limit (the modes of
+    every model are computed dense); returns its estimated memory [bytes].
+
+    Raises
+    ------
+    ParameterError
+        Naming the number of elements, the memory and the limit.
+    """
+    dofs = 6 * (bridge.geometry.number_of_elements + 1)
+    memory = _eigen_memory(dofs)
+    limit, _ = memory_limits()
+    if memory > limit:
+        raise ParameterError(
+            f"{where}: its eigen-analysis would need about {memory / GIB:.3g} GiB ({dofs:,} "
+            f"DOFs from geometry.number_of_elements = {bridge.geometry.number_of_elements}), "
+            f"over the limit of {limit / GIB:.3g} GiB (RAILBRIDGE_MEMORY_LIMIT_GB)"
+        )
+    return memory
 
 
 def check_budget(

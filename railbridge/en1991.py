@@ -36,6 +36,7 @@ from .bridge.modes import beam_modes
 from .bridge.moving_loads import MovingLoads
 from .bridge.parameters import Bridge
 from .bridge.sections import Readings
+from .budget import check_eigen_analysis
 from .codes import (
     BRIDGE_TYPES,
     TRACK_FORMS,
@@ -279,6 +280,7 @@ def check_bridge(
         if damping_ratio is None
         else number("damping_ratio", damping_ratio, "-", "fraction")
     )
+    check_eigen_analysis(bridge, where=f"bridge {bridge.meta.name!r}")
     model = beam_model(bridge)
     damping, first, counting = check_damping(model, ratio)
     trains = tuple(hslm_a_trains() if trains is None else trains)

@@ -38,9 +38,9 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     # 3: the models
     ("vehicles", "bridge"),
     # 4: the load models; the scenario that ties the models together
-    ("load_models", "scenario", "en1991"),
+    ("load_models", "scenario"),
     # 5
-    ("assessment", "budget"),
+    ("assessment", "budget", "en1991"),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run

@@ -118,3 +118,16 @@ def test_the_check_command_writes_its_folder(tmp_path, capsys):
     assert main([*argv, "--trains", "B2", "--output", str(tmp_path / "bad")]) == 2
     assert "--trains: 'B2' is neither an HSLM-A train" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
+
+
+def test_a_bridge_too_large_to_analyse_is_refused_before_any_work(paper_deck):
+    import dataclasses
+
+    from railbridge.errors import RailbridgeWarning
+
+    bridge = paper_deck[0]
+    with pytest.warns(RailbridgeWarning, match="outside the usual range"):
+        geometry = dataclasses.replace(bridge.geometry, number_of_elements=20_000)
+    big = dataclasses.replace(bridge, geometry=geometry)
+    with pytest.raises(ParameterError, match=r"eigen-analysis would need about .* GiB"):
+        check_bridge(big, 300 / 3.6)
