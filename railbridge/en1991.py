@@ -60,6 +60,10 @@ at 80 m/s on the paper's span, with 40 up to 0.6 %)."""
 TIME_AFTER = 0.5
 """How long the free vibration is followed after the last axle leaves [s]."""
 RESONANCE_ORDERS = (1, 2, 3, 4)
+FAMILIES = ("vertical bending",)
+"""The modes the check steps: the vertical bending ones (the deck axis's vertical motion of a
+straight beam; torsion and lateral bending enter its static correction, and give no vertical
+motion of the axis)."""
 """The orders i of the resonant speeds n_0 D / i refined in the speed range."""
 
 
@@ -214,7 +218,9 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
         moving = MovingLoads.constant_forces(
             time, speed, train.positions, train.loads, eccentricity=eccentricity
         )
-        response = solve_modal_passage(model, moving, step, damping=damping, gravity=0.0)
+        response = solve_modal_passage(
+            model, moving, step, damping=damping, gravity=0.0, families=FAMILIES
+        )
         values = response.read(readings)
         displacements.append(float(np.max(-values[:, 0])))
         # EN 1990 A2.4.4.2.1: the modes up to the counting frequency (a truncation, not a filter)

@@ -21,7 +21,7 @@ from railbridge.codes import (
     en1991_dynamic_analysis_required,
     en1991_speed_range,
 )
-from railbridge.en1991 import check_bridge, check_damping
+from railbridge.en1991 import check_bridge, check_damping, train_sweep
 from railbridge.errors import ParameterError
 from railbridge.verification import en1991_checks
 
@@ -131,3 +131,17 @@ def test_a_bridge_too_large_to_analyse_is_refused_before_any_work(paper_deck):
     big = dataclasses.replace(bridge, geometry=geometry)
     with pytest.raises(ParameterError, match=r"eigen-analysis would need about .* GiB"):
         check_bridge(big, 300 / 3.6)
+
+
+def test_the_vertical_modes_alone_give_the_vertical_response_of_all(paper_deck, monkeypatch):
+    # the check steps only the vertical bending modes; with every mode up to 700 Hz stepped the
+    # axis's vertical response is the same (torsion and lateral modes move it not at all)
+    import railbridge.en1991 as en1991
+
+    bridge, model, damping, _, counting = paper_deck
+    task = (model, hslm_a(4), np.array([70.0]), damping, counting, 2.4, np.array([]))
+    vertical = train_sweep(task)
+    monkeypatch.setattr(en1991, "FAMILIES", None)
+    every = train_sweep(task)
+    for name in ("acceleration", "midspan_acceleration", "displacement"):
+        np.testing.assert_allclose(getattr(vertical, name), getattr(every, name), rtol=1e-9)

@@ -136,9 +136,21 @@ class ModalBasis:
 
 
 @functools.lru_cache(maxsize=CACHED_BASES)
-def modal_basis(model: BeamModel, cutoff_frequency: float) -> ModalBasis:
-    """The modes up to the cutoff, the flexibility and the residual flexibility of a beam."""
+def modal_basis(
+    model: BeamModel, cutoff_frequency: float, families: tuple[str, ...] | None = None
+) -> ModalBasis:
+    """The modes up to the cutoff (of the given families only, when given), the flexibility
+    and the residual flexibility of a beam (the static response of every mode left out)."""
     modes = kept_modes(model, cutoff_frequency)
+    if families is not None:
+        keep = np.array([name.rsplit(" ", 1)[0] in families for name in modes.names])
+        if not np.any(keep):
+            raise ParameterError(f"no mode of the families {families} below the cutoff")
+        modes = BeamModes(
+            frequencies=modes.frequencies[keep],
+            shapes=modes.shapes[:, keep],
+            names=tuple(n for n, k in zip(modes.names, keep, strict=True) if k),
+        )
     free = model.free_dofs
     stiffness = model.stiffness_matrix[free][:, free].toarray()
     inverse = scipy.linalg.cho_solve(scipy.linalg.cho_factor(stiffness), np.eye(free.size))
@@ -399,6 +411,7 @@ def solve_modal_passage(
     cutoff_frequency: float = DEFAULT_CUTOFF_FREQUENCY,
     static_correction: bool = True,
     integrator: str = "recurrence",
+    families: tuple[str, ...] | None = None,
 ) -> ModalResponse:
     """Time history of the deck under moving loads, on its modes (Exudyn, Newmark).
 
@@ -423,6 +436,10 @@ def solve_modal_passage(
     integrator : {"recurrence", "exudyn"}
         Newmark's recurrence in numpy, or Exudyn's Newmark on the modal system (the same
         scheme; see the module docstring).
+    families : tuple of str, optional
+        Keep only the modes of these families (``("vertical bending",)``), the others entering
+        statically through the correction: the same vertical response of a straight beam under
+        vertical loads, with fewer modal equations.
 
     Returns
     -------
@@ -435,7 +452,9 @@ def solve_modal_passage(
     gravity = number("gravity", gravity, "m/s^2", "non_negative")
     check_load_grid(moving, time_step)
     choice("integrator", integrator, MODAL_INTEGRATORS)
-    basis = modal_basis(model, float(cutoff_frequency))
+    basis = modal_basis(
+        model, float(cutoff_frequency), None if families is None else tuple(families)
+    )
     omega = basis.omega
     alpha, beta = damping if damping is not None else (0.0, 0.0)
     started = wall_clock.perf_counter()
