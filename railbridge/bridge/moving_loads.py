@@ -40,6 +40,7 @@ __all__ = [
     "MovingLoads",
     "axis_loads",
     "element_load_vectors",
+    "on_span_vectors",
     "nodal_loads",
 ]
 
@@ -276,14 +277,48 @@ def element_load_vectors(
         (n_t, n_loads, 12) loads on the element's 12 DOFs (first node, then second) [N, N m];
         zero off the span.
     """
+    where, element_on, vectors_on = on_span_vectors(model, moving, scheme)
+    x_all = moving.position
+    positions = np.asarray(model.node_positions, dtype=float)
+    number_of_elements = positions.size - 1
+    on_span = np.zeros(x_all.shape, dtype=bool)
+    on_span[where] = True
+    element = np.full(x_all.shape, -1)
+    element[where] = element_on
+    off = np.clip(
+        np.searchsorted(positions, x_all[~on_span], side="right") - 1, 0, number_of_elements - 1
+    )
+    xi_all = np.zeros(x_all.shape)
+    xi_all[~on_span] = np.clip(
+        (x_all[~on_span] - positions[off]) / np.diff(positions)[off], 0.0, 1.0
+    )
+    xi_all[where] = _local_position(model, x_all[where], element_on, scheme)
+    vectors = np.zeros((*x_all.shape, _ELEMENT_DOFS))
+    vectors[where] = vectors_on
+    return element, xi_all, vectors
+
+
+def _local_position(
+    model: BeamModel, x: np.ndarray, element: np.ndarray, scheme: LoadScheme
+) -> np.ndarray:
+    positions = np.asarray(model.node_positions, dtype=float)
+    xi = np.clip((x - positions[element]) / np.diff(positions)[element], 0.0, 1.0)
+    if scheme == "node":
+        return np.where(xi >= 0.5, 1.0, 0.0)
+    return xi
+
+
+def on_span_vectors(
+    model: BeamModel, moving: MovingLoads, scheme: LoadScheme = "consistent"
+) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray, np.ndarray]:
+    """:func:`element_load_vectors` for the (step, load) pairs on the span only: the pairs
+    (step indices, load indices), each pair's element (0-based) and its 12 element load values
+    (n_pairs, 12) [N, N m]. A long train has most of its loads off a short span at any time."""
     positions = np.asarray(model.node_positions, dtype=float)
     span_length = float(positions[-1])
     number_of_elements = positions.size - 1
     x_all = moving.position
-    on_span = (x_all >= 0.0) & (x_all <= span_length)
-    # only the (step, load) pairs on the span are computed (a long train has most of its loads
-    # off a short span at any time); the rest stay zero
-    where = np.nonzero(on_span)
+    where = np.nonzero((x_all >= 0.0) & (x_all <= span_length))
     x = x_all[where]
     element_on = np.clip(np.searchsorted(positions, x, side="right") - 1, 0, number_of_elements - 1)
     lengths = np.diff(positions)[element_on]
@@ -297,7 +332,6 @@ def element_load_vectors(
         for component in range(DOFS_PER_NODE):
             vectors_on[:, component] = np.where(second, 0.0, axis[:, component])
             vectors_on[:, DOFS_PER_NODE + component] = np.where(second, axis[:, component], 0.0)
-        xi_on = np.where(second, 1.0, 0.0)
     else:
         ell = lengths
         xi = xi_on
@@ -331,19 +365,7 @@ def element_load_vectors(
         vectors_on[:, a + _RY] = -shape[1] * fz + slope[1] * my
         vectors_on[:, b + _UZ] = shape[2] * fz - slope[2] * my
         vectors_on[:, b + _RY] = -shape[3] * fz + slope[3] * my
-    element = np.full(x_all.shape, -1)
-    element[where] = element_on
-    off = np.clip(
-        np.searchsorted(positions, x_all[~on_span], side="right") - 1, 0, number_of_elements - 1
-    )
-    xi_all = np.zeros(x_all.shape)
-    xi_all[~on_span] = np.clip(
-        (x_all[~on_span] - positions[off]) / np.diff(positions)[off], 0.0, 1.0
-    )
-    xi_all[where] = xi_on
-    vectors = np.zeros((*x_all.shape, _ELEMENT_DOFS))
-    vectors[where] = vectors_on
-    return element, xi_all, vectors
+    return where, element_on, vectors_on
 
 
 def _axis_loads_at(moving: MovingLoads, where: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
@@ -362,38 +384,72 @@ def _axis_loads_at(moving: MovingLoads, where: tuple[np.ndarray, np.ndarray]) ->
 
 @dataclass(frozen=True, eq=False)
 class ElementLoads:
-    """The moving loads as element load vectors, computed once and used by every reading.
+    """The moving loads as element load vectors, computed once and used by every reading; held
+    for the (step, load) pairs on the span only (:func:`on_span_vectors`).
 
     Parameters
     ----------
     model : BeamModel
     scheme : {"consistent", "node"}
-    element : numpy.ndarray
-        (n_t, n_loads) element each load is on, -1 off the span (:func:`element_load_vectors`).
-    vectors : numpy.ndarray
-        (n_t, n_loads, 12) each load's nodal equivalent on its element [N, N m].
+    steps, loads : numpy.ndarray
+        (n_pairs,) the step and the load of each pair on the span [-].
+    elements : numpy.ndarray
+        (n_pairs,) the element (0-based) each pair's load is on [-].
+    values : numpy.ndarray
+        (n_pairs, 12) each pair's nodal equivalent on its element [N, N m].
+    shape : (int, int)
+        (n_t, n_loads).
     """
 
     model: BeamModel
     scheme: str
-    element: np.ndarray
-    vectors: np.ndarray
+    steps: np.ndarray
+    loads: np.ndarray
+    elements: np.ndarray
+    values: np.ndarray
+    shape: tuple[int, int]
 
     @classmethod
     def of(cls, model: BeamModel, moving: MovingLoads, scheme: LoadScheme) -> ElementLoads:
         """The element load vectors of ``moving`` on ``model``."""
-        element, _, vectors = element_load_vectors(model, moving, scheme)
-        return cls(model, scheme, element, vectors)
+        (steps, loads), elements, values = on_span_vectors(model, moving, scheme)
+        return cls(model, scheme, steps, loads, elements, values, moving.position.shape)
 
     @property
     def number_of_times(self) -> int:
         """Number of time points [-]."""
-        return int(self.element.shape[0])
+        return int(self.shape[0])
+
+    @functools.cached_property
+    def element(self) -> np.ndarray:
+        """(n_t, n_loads) element each load is on, -1 off the span (built on first use)."""
+        element = np.full(self.shape, -1)
+        element[self.steps, self.loads] = self.elements
+        return element
+
+    @functools.cached_property
+    def vectors(self) -> np.ndarray:
+        """(n_t, n_loads, 12) each load's nodal equivalent on its element, zero off the span
+        [N, N m] (built on first use)."""
+        vectors = np.zeros((*self.shape, _ELEMENT_DOFS))
+        vectors[self.steps, self.loads] = self.values
+        return vectors
 
     def at_steps(self, steps: np.ndarray) -> ElementLoads:
         """The same loads at some of their time steps (by index)."""
         index = np.asarray(steps, dtype=int)
-        return ElementLoads(self.model, self.scheme, self.element[index], self.vectors[index])
+        new_index = np.full(self.shape[0], -1)
+        new_index[index] = np.arange(index.size)
+        keep = new_index[self.steps] >= 0
+        return ElementLoads(
+            self.model,
+            self.scheme,
+            new_index[self.steps[keep]],
+            self.loads[keep],
+            self.elements[keep],
+            self.values[keep],
+            (index.size, self.shape[1]),
+        )
 
     @functools.cached_property
     def dofs(self) -> np.ndarray:
@@ -408,12 +464,10 @@ class ElementLoads:
         entries per load on the span, summed where loads share a DOF."""
         from scipy.sparse import csr_matrix
 
-        steps, loads = np.nonzero(self.element >= 0)
-        dofs = self.model.element_dofs(self.element[steps, loads]).ravel()
-        values = self.vectors[steps, loads].ravel()
-        rows = np.repeat(steps, self.vectors.shape[-1])
+        dofs = self.model.element_dofs(self.elements).ravel()
+        rows = np.repeat(self.steps, _ELEMENT_DOFS)
         shape = (self.number_of_times, self.model.number_of_dofs)
-        return csr_matrix((values, (rows, dofs)), shape=shape)
+        return csr_matrix((self.values.ravel(), (rows, dofs)), shape=shape)
 
     def products(self, matrix: np.ndarray) -> np.ndarray:
         """``matrix @ f(t)`` at every step, f(t) the global nodal loads, (n_t, n_rows): the sparse
