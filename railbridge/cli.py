@@ -125,6 +125,7 @@ def _check(args: argparse.Namespace) -> int:
     from .axle_trains import hslm_a, load_axle_train
     from .bridge import load_bridge
     from .en1991 import check_bridge
+    from .output.report import check_report
     from .output.study_figures import plot_bridge_check
 
     bridge = load_bridge(args.bridge)
@@ -163,6 +164,7 @@ def _check(args: argparse.Namespace) -> int:
     with atomic_folder(output) as folder:
         plot_bridge_check(check, folder / "check.png")
         write_json(folder / "check.json", summary)
+        (folder / "check.md").write_text(check_report(summary), encoding="utf-8")
     acceleration = summary["deck_acceleration"]
     print(f"dynamic analysis: {summary['dynamic_analysis_reason']}")
     print(
@@ -177,7 +179,7 @@ def _check(args: argparse.Namespace) -> int:
             f"{row['phi_dynamic']:.3f} (1 + phi'dyn {'>' if row['exceeds_phi2'] else '<='} "
             f"Phi2 = {summary['phi2']:.3f})"
         )
-    print(f"Written: {output}/ (check.json, check.png)")
+    print(f"Written: {output}/ (check.md, check.json, check.png)")
     if args.json:
         print(json_text(summary))
     return EXIT_DONE

@@ -114,6 +114,9 @@ def test_the_check_command_writes_its_folder(tmp_path, capsys):
     summary = json.loads((output / "check.json").read_text())
     assert set(summary["trains"]) == {"HSLM-A1"}
     assert (output / "check.png").stat().st_size > 0
+    report = (output / "check.md").read_text()
+    governing = summary["deck_acceleration"]["train"]
+    assert f"| peak deck acceleration | EN 1990 A2.4.4.2.1 | {governing} |" in report
     assert "deck acceleration: max" in capsys.readouterr().out
     assert main([*argv, "--trains", "B2", "--output", str(tmp_path / "bad")]) == 2
     assert "--trains: 'B2' is neither an HSLM-A train" in capsys.readouterr().err

@@ -28,6 +28,7 @@ from ..results import compare_with_published
 from .figures import plot_amplification, plot_envelopes, plot_histories, plot_vehicle_run
 
 __all__ = [
+    "check_report",
     "format_summary",
     "markdown_report",
     "published_column",
@@ -323,3 +324,48 @@ def markdown_report(run: Any, summary: dict[str, Any]) -> str:
         ],
     ]
     return "\n\n".join("\n".join(section) for section in sections if section) + "\n"
+
+
+def check_report(summary: dict[str, Any]) -> str:
+    """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
+    (:meth:`railbridge.en1991.BridgeCheck.summary`): formatting only."""
+    acceleration = summary["deck_acceleration"]
+    deflection = summary["midspan_deflection"]
+    verdict = "passes" if acceleration["passes"] else "**fails**"
+    lines = [
+        f"# EN 1991-2 dynamic check: {summary['bridge']}",
+        "",
+        f"Line speed {summary['line_speed_kmh']:g} km/h; speeds from 40 m/s (144 km/h) to "
+        f"{1.2 * summary['line_speed_kmh']:g} km/h (EN 1991-2 6.4.6.2), refined around the "
+        f"resonant speeds n0 D / i. First bending frequency n0 = "
+        f"{summary['first_frequency_hz']:.4g} Hz; modes counted to "
+        f"{summary['counting_frequency_hz']:.4g} Hz (EN 1990 A2.4.4.2.1); damping "
+        f"{100 * summary['damping_ratio']:.3g} % (EN 1991-2 Table 6.6, eq. 6.13).",
+        "",
+        f"Is a dynamic analysis required? {summary['dynamic_analysis_reason']}.",
+        "",
+        "| check | clause | governing train | speed [km/h] | value | limit | result |",
+        "|---|---|---|---:|---:|---:|---|",
+        f"| peak deck acceleration | {acceleration['clause']} | {acceleration['train']} | "
+        f"{acceleration['speed_kmh']:.1f} | {acceleration['max_m_s2']:.3f} m/s^2 | "
+        f"{acceleration['limit_m_s2']:g} m/s^2 | {verdict} |",
+        f"| mid-span deflection | - | {deflection['train']} | {deflection['speed_kmh']:.1f} | "
+        f"{1e3 * deflection['max_m']:.2f} mm | - | - |",
+        "",
+        f"Dynamic enhancement of the mid-span deflection, 1 + phi'dyn (EN 1991-2 6.4.6.5), "
+        f"against Phi2 = {summary['phi2']:.3f} and Phi3 = {summary['phi3']:.3f} (6.4.5.2):",
+        "",
+        "| train | max acceleration [m/s^2] | at [km/h] | max deflection [mm] | at [km/h] | "
+        "static [mm] | 1 + phi'dyn | > Phi2 |",
+        "|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for name, row in summary["trains"].items():
+        lines.append(
+            f"| {name} | {row['max_acceleration_m_s2']:.3f} | "
+            f"{row['speed_at_max_acceleration_kmh']:.1f} | {1e3 * row['max_displacement_m']:.2f} | "
+            f"{row['speed_at_max_displacement_kmh']:.1f} | "
+            f"{1e3 * row['static_displacement_m']:.2f} | {1 + row['phi_dynamic']:.3f} | "
+            f"{'yes' if row['exceeds_phi2'] else 'no'} |"
+        )
+    lines += ["", "![acceleration and deflection against speed](check.png)", ""]
+    return "\n".join(lines)
