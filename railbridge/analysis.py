@@ -38,7 +38,7 @@ from .assessment.assess import Assessment, assess_passage
 from .bridge.beam import BeamModel, beam_model
 from .bridge.damping import RayleighDamping, bridge_rayleigh
 from .bridge.modal_passage import ModalResponse, solve_modal_passage
-from .bridge.modes import BeamModes, beam_modes
+from .bridge.modes import BeamModes, beam_modes, resolving_step
 from .bridge.moving_loads import MovingLoads
 from .bridge.passage import BridgeResponse, solve_passage
 from .bridge.sections import SECTION_FORCES, Readings, quantity_histories, quantity_readings
@@ -66,8 +66,6 @@ __all__ = [
 
 logger = logging.getLogger(__name__)
 
-STEPS_PER_BRIDGE_PERIOD = 20
-"""Steps per period of the highest deck frequency of interest [-]."""
 MINIMUM_PASSAGE_STEPS = 100
 """A bridge step leaving fewer steps than this for the passage is refused (a misplaced unit)."""
 NUMBER_OF_BRIDGE_MODES = 10
@@ -99,8 +97,7 @@ def bridge_time_step(modes: BeamModes, car_step: float) -> float:
         The cars' time step [s].
     """
     highest = en1990_acceleration_frequency(modes.family("vertical bending"))
-    multiple = max(1, int(np.floor(1.0 / (STEPS_PER_BRIDGE_PERIOD * highest) / car_step)))
-    return multiple * car_step
+    return resolving_step(highest, car_step)
 
 
 @dataclass(frozen=True)

@@ -26,6 +26,7 @@ import os
 import warnings
 from dataclasses import dataclass
 
+from .bridge.modes import resolving_step
 from .closed_form import bending_frequency
 from .codes import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
@@ -65,8 +66,6 @@ DENSE_EIGEN_COPIES = 4
 LAPACK's work copy."""
 HIGHER_BENDING_MODE = 3
 """The deck's bending mode whose frequency counts in the step (EN 1990 A2.4.4.2.1: f_3)."""
-STEPS_PER_BRIDGE_PERIOD = 20
-"""As :data:`railbridge.analysis.STEPS_PER_BRIDGE_PERIOD`."""
 
 
 @dataclass(frozen=True)
@@ -173,8 +172,7 @@ def _bridge_step(scenario: Scenario, car_step: float) -> float:
     highest = en1990_acceleration_frequency(
         [first * n**2 for n in range(1, HIGHER_BENDING_MODE + 1)]
     )
-    multiple = max(1, math.floor(1.0 / (STEPS_PER_BRIDGE_PERIOD * highest) / car_step))
-    return multiple * car_step
+    return resolving_step(highest, car_step)
 
 
 def estimate(scenario: Scenario, *, extent: str = "wheels") -> Estimate:

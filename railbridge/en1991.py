@@ -19,6 +19,7 @@ damping). The self weight is left out (the check is on the traffic's dynamic par
 
 from __future__ import annotations
 
+import contextlib
 import math
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -28,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from .arguments import choice, number
-from .axle_trains import HSLM_A, AxleTrain, hslm_a, hslm_a_trains
+from .axle_trains import HSLM_A, AxleTrain, hslm_a_trains, hslm_resonant_speeds
 from .bridge.beam import BeamModel, beam_model
 from .bridge.damping import RayleighDamping, rayleigh_coefficients
 from .bridge.modal_passage import solve_modal_passage
@@ -292,29 +293,22 @@ def check_bridge(
     trains = tuple(hslm_a_trains() if trains is None else trains)
     tasks = []
     for train in trains:
-        number_ = int(train.name.removeprefix("HSLM-A")) if train.name.startswith("HSLM-A") else 0
+        short = train.name.removeprefix("HSLM-A")
         resonant = (
-            np.array([first * HSLM_A[number_][1] / i for i in RESONANCE_ORDERS])
-            if number_ in HSLM_A and hslm_a(number_).name == train.name
+            hslm_resonant_speeds(int(short), first, RESONANCE_ORDERS)
+            if train.name.startswith("HSLM-A") and short.isdigit() and int(short) in HSLM_A
             else np.array([])
         )
         speeds = en1991_speed_range(line, step=speed_step, resonant_speeds=resonant)
         tasks.append(
             (model, train, speeds, damping, counting, bridge.geometry.track_eccentricity, resonant)
         )
-    if processes > 1:
-        with ProcessPoolExecutor(processes) as pool:
-            sweeps = []
-            for sweep in pool.map(train_sweep, tasks):
-                sweeps.append(sweep)
-                if progress:
-                    progress(f"{sweep.train}: {sweep.speeds.size} speeds")
-    else:
-        sweeps = []
-        for task in tasks:
-            sweeps.append(train_sweep(task))
+    sweeps = []
+    with ProcessPoolExecutor(processes) if processes > 1 else contextlib.nullcontext() as pool:
+        for sweep in (pool.map if pool is not None else map)(train_sweep, tasks):
+            sweeps.append(sweep)
             if progress:
-                progress(f"{sweeps[-1].train}: {sweeps[-1].speeds.size} speeds")
+                progress(f"{sweep.train}: {sweep.speeds.size} speeds")
     determinant = span  # a simply supported span: L_Phi = L (EN 1991-2 Table 6.2, case 5.1)
     return BridgeCheck(
         bridge=bridge.meta.name,

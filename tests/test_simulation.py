@@ -56,26 +56,31 @@ def recurrence(times: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def exudyn_run(grid: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+def generic_system(mass, stiffness, damping=None, *, initial=None, initial_rates=None):
+    """A new Exudyn system with one ``NodeGenericODE2`` and its ``ObjectGenericODE2``;
+    returns (system, node, body)."""
+    count = len(mass)
     system = new_system()
-    mbs = system.mbs
-    node = mbs.AddNode(
+    node = system.mbs.AddNode(
         NodeGenericODE2(
-            numberOfODE2Coordinates=2,
-            referenceCoordinates=[0.0, 0.0],
-            initialCoordinates=[0.0, 0.0],
-            initialCoordinates_t=[0.0, 0.0],
+            numberOfODE2Coordinates=count,
+            referenceCoordinates=[0.0] * count,
+            initialCoordinates=list(initial or [0.0] * count),
+            initialCoordinates_t=list(initial_rates or [0.0] * count),
         )
     )
-    body = mbs.AddObject(
-        ObjectGenericODE2(
-            nodeNumbers=[node],
-            massMatrix=MASS,
-            stiffnessMatrix=STIFFNESS,
-            dampingMatrix=DAMPING,
-            forceVector=[0.0, 0.0],
-        )
+    matrices = {"massMatrix": mass, "stiffnessMatrix": stiffness}
+    if damping is not None:
+        matrices["dampingMatrix"] = damping
+    body = system.mbs.AddObject(
+        ObjectGenericODE2(nodeNumbers=[node], forceVector=[0.0] * count, **matrices)
     )
+    return system, node, body
+
+
+def exudyn_run(grid: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    system, node, body = generic_system(MASS, STIFFNESS, DAMPING)
+    mbs = system.mbs
     sensor = add_node_sensor(mbs, node, "displacement")
     forces = load(np.arange(STEPS + 1) * STEP)
     solve_newmark(
@@ -127,25 +132,10 @@ def test_inputs_are_set_only_where_they_change():
 def test_rates_from_displacements_equal_exudyns():
     """Newmark's relations applied to Exudyn's displacements give Exudyn's own velocities and
     accelerations (what lets the FE passage store its displacements only)."""
-    system = new_system()
+    system, node, body = generic_system(
+        MASS, STIFFNESS, DAMPING, initial=[0.01, 0.0], initial_rates=[0.0, 0.3]
+    )
     mbs = system.mbs
-    node = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=2,
-            referenceCoordinates=[0.0, 0.0],
-            initialCoordinates=[0.01, 0.0],
-            initialCoordinates_t=[0.0, 0.3],
-        )
-    )
-    body = mbs.AddObject(
-        ObjectGenericODE2(
-            nodeNumbers=[node],
-            massMatrix=MASS,
-            stiffnessMatrix=STIFFNESS,
-            dampingMatrix=DAMPING,
-            forceVector=[0.0, 0.0],
-        )
-    )
     outputs = ("displacement", "velocity", "acceleration")
     sensors = {output: add_node_sensor(mbs, node, output) for output in outputs}
     solve_newmark(
@@ -168,27 +158,11 @@ def test_rates_from_displacements_equal_exudyns():
 
 def test_a_singular_system_fails_with_our_message_and_no_banner(capfd):
     from railbridge.errors import SimulationError
-    from railbridge.simulation import new_system
 
-    system = new_system()
-    mbs = system.mbs
-    node = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=1,
-            referenceCoordinates=[0.0],
-            initialCoordinates=[0.0],
-            initialCoordinates_t=[0.0],
-        )
-    )
     # no mass, no stiffness: Newmark's matrix is zero
-    mbs.AddObject(
-        ObjectGenericODE2(
-            nodeNumbers=[node],
-            massMatrix=[[0.0]],
-            stiffnessMatrix=[[0.0]],
-            forceVector=[1.0],
-        )
-    )
+    system, _, body = generic_system([[0.0]], [[0.0]])
+    mbs = system.mbs
+    mbs.SetObjectParameter(body, "forceVector", [1.0])
     with pytest.raises(SimulationError, match=r"a free mass failed: .*singular"):
         solve_newmark(
             mbs,

@@ -27,6 +27,20 @@ the paper's three cases at the default step (the largest difference on a Table 4
 peak-normalised): 1.64 % with 100 Hz (15 modes; Y reaction at node 1), 0.50 % with 500 Hz,
 0.37 % with 700 Hz; on the deck acceleration counted to 30 Hz 0.49 %, 0.21 %, 0.17 %
 (scripts/benchmark.py reports it as modal_vs_fe_max_relative_difference)."""
+STEPS_PER_BRIDGE_PERIOD = 20
+"""Steps per period of the highest deck frequency of interest [-]."""
+
+
+def resolving_step(highest_frequency: float, base_step: float) -> float:
+    """The largest multiple of ``base_step`` (the cars' step) that puts
+    :data:`STEPS_PER_BRIDGE_PERIOD` steps on a period of ``highest_frequency`` (at least one
+    ``base_step``) [s]."""
+    multiple = max(
+        1, int(np.floor(1.0 / (STEPS_PER_BRIDGE_PERIOD * highest_frequency) / base_step))
+    )
+    return multiple * base_step
+
+
 MODAL_INTEGRATORS = ("recurrence", "exudyn")
 """How the modal bridge steps its modal equations, both Newmark's average acceleration: its exact
 recurrence per mode in numpy, or Exudyn (:mod:`railbridge.bridge.modal_passage`)."""

@@ -237,14 +237,17 @@ def axis_loads(moving: MovingLoads) -> np.ndarray:
         (n_t, n_loads, 6) in the DOF order ``ux uy uz rx ry rz``: (0, Fy, Fz, Mx_axis, My, Mz)
         [N, N m].
     """
-    loads = moving.loads
-    result = np.zeros((*loads.shape[:2], DOFS_PER_NODE))
+    return _to_axis(moving.loads, moving.eccentricity, moving.height)
+
+
+def _to_axis(loads: np.ndarray, eccentricity: np.ndarray, height: np.ndarray) -> np.ndarray:
+    """(..., 5) condensed loads at (e, h) to (..., 6) loads on the axis (see :func:`axis_loads`);
+    ``eccentricity`` and ``height`` broadcast against ``loads[..., 0]``."""
+    result = np.zeros((*loads.shape[:-1], DOFS_PER_NODE))
     result[..., _UY] = loads[..., _SWAY]
     result[..., _UZ] = loads[..., _BOUNCE]
     result[..., _RX] = (
-        loads[..., _ROLL]
-        + moving.eccentricity * loads[..., _BOUNCE]
-        - moving.height * loads[..., _SWAY]
+        loads[..., _ROLL] + eccentricity * loads[..., _BOUNCE] - height * loads[..., _SWAY]
     )
     result[..., _RY] = loads[..., _PITCH]
     result[..., _RZ] = loads[..., _YAW]
@@ -370,16 +373,7 @@ def on_span_vectors(
 
 def _axis_loads_at(moving: MovingLoads, where: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
     """:func:`axis_loads` at the (step, load) pairs ``where``: (n_pairs, 6)."""
-    loads = moving.loads[where]
-    eccentricity = moving.eccentricity[where[1]]
-    height = moving.height[where[1]]
-    result = np.zeros((loads.shape[0], DOFS_PER_NODE))
-    result[:, _UY] = loads[:, _SWAY]
-    result[:, _UZ] = loads[:, _BOUNCE]
-    result[:, _RX] = loads[:, _ROLL] + eccentricity * loads[:, _BOUNCE] - height * loads[:, _SWAY]
-    result[:, _RY] = loads[:, _PITCH]
-    result[:, _RZ] = loads[:, _YAW]
-    return result
+    return _to_axis(moving.loads[where], moving.eccentricity[where[1]], moving.height[where[1]])
 
 
 @dataclass(frozen=True, eq=False)

@@ -4,7 +4,7 @@ The quick check of EN 1991-2 practice: an Euler-Bernoulli beam defined by its sp
 bending frequency n_0, mass per metre m and damping ratio zeta (the same for every mode), its
 modes in closed form (phi_j = sin(j pi x / L), omega_j = j^2 omega_0, modal mass m L / 2;
 Blevins 1979, table 8-1a), the moving forces' modal loads sum_k P_k phi_j(x_k(t)) stepped by
-Newmark's exact recurrence (:func:`railbridge.bridge.modal_passage.newmark_filter`).
+Newmark's exact recurrence (:func:`railbridge.bridge.modal_passage.newmark_recurrence`).
 
 Modes kept: ``modes = N`` keeps the first N bending modes and nothing else (the literature's
 usual form); ``modes = None`` keeps those up to the frequency of EN 1990 A2.4.4.2.1,
@@ -21,13 +21,12 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.signal
 
 from ..arguments import integer, number
 from ..axle_trains import AxleTrain
 from ..codes import en1990_acceleration_frequency
 from ..errors import ParameterError
-from .modal_passage import newmark_filter
+from .modal_passage import newmark_recurrence
 
 __all__ = [
     "SimpleSpan",
@@ -215,13 +214,8 @@ def simple_span_passage(
         damping = 2 * span.damping_ratio * omega
     else:
         damping = float(rayleigh[0]) + float(rayleigh[1]) * omega**2
-    for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
-    q = np.empty_like(forces)
-    v = np.empty_like(forces)
-    for j in range(count):
-        q[:, j] = scipy.signal.lfilter(for_q[j], denominator[j], forces[:, j])
-        v[:, j] = scipy.signal.lfilter(for_v[j], denominator[j], forces[:, j])
-    a = forces - damping * v - omega**2 * q
+    # from rest: the first axle enters at t = 0, where its modal loads are zero
+    q, _, a = newmark_recurrence(forces, omega, damping, time_step)
     at = np.sin(np.pi * np.arange(1, count + 1) * x / length)
     displacement = q @ at
     if correction:
