@@ -22,7 +22,6 @@ from dataclasses import dataclass
 from typing import Any, Literal
 
 import numpy as np
-from scipy.ndimage import uniform_filter1d
 
 from .arguments import choice, number
 from .bridge.moving_loads import MovingLoads
@@ -147,6 +146,8 @@ def _smoothed(values: np.ndarray, window: int) -> np.ndarray:
     """Moving average over ``window`` samples along the first axis (impulse-preserving)."""
     if window <= 1:
         return values
+    from scipy.ndimage import uniform_filter1d  # here: scipy.ndimage takes 0.3 s to import
+
     return uniform_filter1d(values, size=window, axis=0, mode="nearest")
 
 

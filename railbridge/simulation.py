@@ -38,6 +38,7 @@ __all__ = [
     "NEWMARK_BETA",
     "NEWMARK_GAMMA",
     "HarmonicTerm",
+    "NewmarkRates",
     "System",
     "input_schedule",
     "newmark_rates",
@@ -459,6 +460,40 @@ def newmark_rates(
     np.cumsum(accelerations, axis=0, out=accelerations)
     accelerations[odd] *= -1.0
     return rates, accelerations
+
+
+@dataclass(frozen=True)
+class NewmarkRates:
+    """The velocities and accelerations of an average-acceleration Newmark run that stored its
+    displacements only (every step): derived where they are needed, by :func:`newmark_rates`.
+
+    The relations are linear and act on each column alone, so the rates of a linear reading
+    ``u @ R.T`` are those of its own displacement history: a few readings cost a few columns
+    instead of the whole (steps x DOFs) fields.
+
+    Parameters
+    ----------
+    time_step : float
+        The run's (uniform) step [s].
+    velocity, acceleration : numpy.ndarray
+        (n,) the initial velocities and accelerations of the n coordinates.
+    """
+
+    time_step: float
+    velocity: np.ndarray
+    acceleration: np.ndarray
+
+    def of(self, displacement: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(n_t, n) velocities and accelerations of the full displacement history."""
+        return newmark_rates(displacement, self.time_step, self.velocity, self.acceleration)
+
+    def of_reading(self, displacement: np.ndarray, rows: np.ndarray, which: int) -> np.ndarray:
+        """(n_t, n_rows) the velocities (``which`` 0) or accelerations (1) of the linear
+        readings ``displacement @ rows.T``."""
+        rates = newmark_rates(
+            displacement @ rows.T, self.time_step, rows @ self.velocity, rows @ self.acceleration
+        )
+        return rates[which]
 
 
 def read_sensor(

@@ -19,7 +19,7 @@ import pytest
 from railbridge.bridge import bridge_rayleigh, rayleigh_damping_ratio
 from railbridge.bridge.moving_loads import MovingLoads, axis_loads, nodal_loads
 from railbridge.bridge.passage import solve_passage
-from railbridge.bridge.sections import displacement_at, section_forces
+from railbridge.bridge.sections import Readings, displacement_at, read, section_forces
 from railbridge.closed_form import (
     bending_frequency,
     midspan_deflection_point_load,
@@ -434,3 +434,49 @@ def test_maxima_and_envelopes():
     np.testing.assert_array_equal(envelope.minimum, [-3.0, -1.0])
     with pytest.raises(ParameterError, match="kind must be"):
         maxima(time, history, "largest")
+
+
+def test_rates_derived_from_the_displacements_are_exudyns(model, bridge, gravity):
+    # every step stored: the velocities and accelerations follow from Newmark's relations on the
+    # displacements; every second step stored: Exudyn stores all three. The two must agree at
+    # the common steps, as must every reading taken through either route (the section forces
+    # and reactions, whose damping and inertia terms are then derived per reading)
+    moving = MovingLoads.constant_forces(
+        np.arange(0.0, 0.6 + 1e-9, 2e-3),
+        60.0,
+        [0.0, 2.5],
+        [FORCE, FORCE],
+        eccentricity=ECCENTRICITY,
+    )
+    common = {"damping": bridge_rayleigh(bridge), "gravity": gravity}
+    every = solve_passage(model, moving, 2e-3, **common)
+    second = solve_passage(model, moving, 2e-3, output_every=2, **common)
+    for name in ("displacement", "velocity", "acceleration"):
+        derived, stored = getattr(every, name)[::2], getattr(second, name)
+        scale = np.max(np.abs(stored))
+        np.testing.assert_allclose(derived, stored, rtol=0, atol=1e-7 * scale, err_msg=name)
+    for name, values in every.reactions.items():
+        np.testing.assert_allclose(
+            values[::2], second.reactions[name], rtol=0, atol=1e-7 * np.max(np.abs(values))
+        )
+    sections = np.array([0.0, 9.0, 18.0, 36.0])
+    readings = Readings.join(
+        [Readings.sections(model, sections), Readings.accelerations(model, sections)]
+    )
+    through_fields = every.read(readings)
+    full = read(
+        readings,
+        every.displacement,
+        velocity=every.velocity,
+        acceleration=every.acceleration,
+        damping=every.damping,
+        gravity=every.gravity,
+        element_loads=every.element_loads,
+    )
+    # peak-normalised: the section forces against the largest of them, the accelerations
+    # against theirs
+    count = 6 * sections.size
+    scale = np.empty(full.shape[1])
+    scale[:count] = np.max(np.abs(full[:, :count]))
+    scale[count:] = np.max(np.abs(full[:, count:]))
+    assert np.max(np.abs(through_fields - full) / scale) < 1e-9

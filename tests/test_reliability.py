@@ -550,8 +550,10 @@ def _alive(pid: int) -> bool:
 
 KILLS = 3
 """How many times the sweep is killed before it is let finish."""
-POINTS = 40
-"""Scenarios of the killed sweep (about 0.1 s each)."""
+POINTS = 120
+"""Scenarios of the killed sweep (about 0.05 s each on two processes): enough that three kills,
+each at most 0.3 s after a new record, fall while it computes (40 were all done by the third
+once the package imported and ran faster)."""
 
 
 @pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc to find the workers")

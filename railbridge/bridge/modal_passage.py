@@ -40,7 +40,6 @@ from typing import Any
 import exudyn as exu
 import numpy as np
 import scipy.linalg
-import scipy.signal
 from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
 from ..arguments import choice, number
@@ -385,6 +384,8 @@ def newmark_recurrence(
 ) -> list[np.ndarray]:
     """q, q', q'' of the modal equations by Newmark's recurrence, from rest in the static state
     of the first loads (as :func:`exudyn_newmark`); q'' from the equation of motion."""
+    from scipy.signal import lfilter  # here: scipy.signal takes 0.8 s to import
+
     static = modal_loads[0] / omega**2
     for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
     # the motion about the static state starts at zero: filters from rest, mode by mode
@@ -392,8 +393,8 @@ def newmark_recurrence(
     q = np.empty_like(change)
     v = np.empty_like(change)
     for mode in range(omega.size):
-        q[mode] = scipy.signal.lfilter(for_q[mode], denominator[mode], change[mode])
-        v[mode] = scipy.signal.lfilter(for_v[mode], denominator[mode], change[mode])
+        q[mode] = lfilter(for_q[mode], denominator[mode], change[mode])
+        v[mode] = lfilter(for_v[mode], denominator[mode], change[mode])
     q = q.T + static
     v = np.ascontiguousarray(v.T)
     a = modal_loads - damping * v - omega**2 * q

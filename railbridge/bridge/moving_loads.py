@@ -461,7 +461,9 @@ class ElementLoads:
         dofs = self.model.element_dofs(self.elements).ravel()
         rows = np.repeat(self.steps, _ELEMENT_DOFS)
         shape = (self.number_of_times, self.model.number_of_dofs)
-        return csr_matrix((self.values.ravel(), (rows, dofs)), shape=shape)
+        nodal = csr_matrix((self.values.ravel(), (rows, dofs)), shape=shape)
+        nodal.sum_duplicates()  # one entry per (step, DOF), in order: a row is set, not summed
+        return nodal
 
     def products(self, matrix: np.ndarray) -> np.ndarray:
         """``matrix @ f(t)`` at every step, f(t) the global nodal loads, (n_t, n_rows): the sparse

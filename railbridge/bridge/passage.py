@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import time as wall_clock
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Literal
 
 import exudyn as exu
@@ -27,9 +28,9 @@ from ..errors import ParameterError
 from ..simulation import (
     NEWMARK_BETA,
     NEWMARK_GAMMA,
+    NewmarkRates,
     add_node_sensor,
     new_system,
-    newmark_rates,
     newmark_settings,
     read_sensor,
     solve_newmark,
@@ -61,7 +62,7 @@ RESPONSE_OUTPUTS = ("displacement", "velocity", "acceleration")
 """The deck's histories a passage returns."""
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True)
 class BridgeResponse:
     """Time histories of the deck during a passage.
 
@@ -72,10 +73,6 @@ class BridgeResponse:
     displacement : numpy.ndarray
         (n_out, n_dofs) global displacements, total (self weight included when it was applied)
         [m, rad], DOF order of the model (6 per node: ux uy uz rx ry rz).
-    velocity : numpy.ndarray
-        (n_out, n_dofs) [m/s, rad/s].
-    acceleration : numpy.ndarray
-        (n_out, n_dofs) [m/s^2, rad/s^2].
     reactions : dict of str to numpy.ndarray
         (n_out,) force of each bearing on the deck, keyed ``"start uz"``, ``"end uy"``, ...
         (``model.constrained_names``), positive in the DOF's positive direction (upward for
@@ -94,12 +91,16 @@ class BridgeResponse:
     metadata : dict
         Exudyn version, integrator and solver settings, scheme, damping, gravity, output
         period, wall time.
+    rates : NewmarkRates or (numpy.ndarray, numpy.ndarray)
+        Where the velocities and accelerations come from: with every step stored, the Newmark
+        relations on the displacements (:class:`railbridge.simulation.NewmarkRates`: the full
+        fields are built only when :attr:`velocity` or :attr:`acceleration` is read, and
+        :meth:`read` takes each reading's rates from its own displacement part); with
+        ``output_every`` > 1, the (n_out, n_dofs) fields Exudyn stored.
     """
 
     time: np.ndarray
     displacement: np.ndarray
-    velocity: np.ndarray
-    acceleration: np.ndarray
     reactions: dict[str, np.ndarray]
     model: BeamModel
     time_step: float
@@ -107,18 +108,34 @@ class BridgeResponse:
     gravity: float = 0.0
     element_loads: ElementLoads | None = None
     metadata: dict[str, Any] = field(default_factory=dict)
+    rates: NewmarkRates | tuple[np.ndarray, np.ndarray] | None = None
+
+    @cached_property
+    def _fields(self) -> tuple[np.ndarray, np.ndarray]:
+        if isinstance(self.rates, NewmarkRates):
+            fields = self.rates.of(self.displacement)
+            for values in fields:
+                values.setflags(write=False)
+            return fields
+        if self.rates is None:
+            raise ParameterError("this response holds no velocities or accelerations")
+        return self.rates
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """(n_out, n_dofs) [m/s, rad/s] (built on first use when derived)."""
+        return self._fields[0]
+
+    @property
+    def acceleration(self) -> np.ndarray:
+        """(n_out, n_dofs) [m/s^2, rad/s^2] (built on first use when derived)."""
+        return self._fields[1]
 
     def read(self, readings: Readings) -> np.ndarray:
         """The readings (section forces, displacements, reactions, ...) at the output times,
         (n_out, n_readings) (:mod:`railbridge.bridge.sections`)."""
-        return read(
-            readings,
-            self.displacement,
-            velocity=self.velocity,
-            acceleration=self.acceleration,
-            damping=self.damping,
-            gravity=self.gravity,
-            element_loads=self.element_loads,
+        return _read(
+            self.displacement, self.rates, readings, self.damping, self.gravity, self.element_loads
         )
 
     def history(self, node: int, name: str, quantity: str = "displacement") -> np.ndarray:
@@ -127,7 +144,29 @@ class BridgeResponse:
         ``quantity`` is ``"displacement"``, ``"velocity"`` or ``"acceleration"``.
         """
         choice("quantity", quantity, RESPONSE_OUTPUTS)
-        return getattr(self, quantity)[:, self.model.dof(node, name)]
+        dof = self.model.dof(node, name)
+        if quantity != "displacement" and isinstance(self.rates, NewmarkRates):
+            which = RESPONSE_OUTPUTS.index(quantity) - 1
+            row = np.zeros((1, self.model.number_of_dofs))
+            row[0, dof] = 1.0
+            return self.rates.of_reading(self.displacement, row, which)[:, 0]
+        return getattr(self, quantity)[:, dof]
+
+
+def _read(
+    displacement: np.ndarray,
+    rates: NewmarkRates | tuple[np.ndarray, np.ndarray] | None,
+    readings: Readings,
+    damping: RayleighDamping | tuple[float, float] | None,
+    gravity: float,
+    element_loads: ElementLoads | None,
+) -> np.ndarray:
+    """Readings of a displacement history and its rates (derived or stored)."""
+    common = {"damping": damping, "gravity": gravity, "element_loads": element_loads}
+    if isinstance(rates, NewmarkRates):
+        return read(readings, displacement, rates=rates, **common)
+    velocity, acceleration = rates if rates is not None else (None, None)
+    return read(readings, displacement, velocity=velocity, acceleration=acceleration, **common)
 
 
 def check_load_grid(moving: MovingLoads, time_step: float) -> None:
@@ -157,17 +196,20 @@ class _DenseLoads:
 
 
 class _ElementLoads:
-    """Load row of each step assembled from each load's 12 element loads."""
+    """Load row of each step from the loads' sparse nodal history (12 entries a load on the
+    span, :attr:`ElementLoads.nodal`): no dense (steps x loads x 12) arrays."""
 
     def __init__(self, loads: ElementLoads) -> None:
         self.loads = loads
-        n_t = loads.number_of_times
-        self.indices = loads.dofs.reshape(n_t, -1)
-        self.values = loads.vectors.reshape(n_t, -1)
+        nodal = loads.nodal
+        self.pointers, self.indices, self.values = nodal.indptr, nodal.indices, nodal.data
         self.size = loads.model.number_of_dofs
 
     def row(self, index: int) -> np.ndarray:
-        return np.bincount(self.indices[index], weights=self.values[index], minlength=self.size)
+        row = np.zeros(self.size)
+        start, end = self.pointers[index], self.pointers[index + 1]
+        row[self.indices[start:end]] = self.values[start:end]
+        return row
 
 
 class _FreeRows:
@@ -234,9 +276,10 @@ def _integrate(
     damping: RayleighDamping | tuple[float, float] | None,
     output_every: int,
     start_from_self_weight: bool,
-) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """The Exudyn solve of the free DOFs: the output steps and the full histories (zero at the
-    held DOFs). The system and its stored sensor data are freed on return."""
+) -> tuple[np.ndarray, np.ndarray, NewmarkRates | tuple[np.ndarray, np.ndarray]]:
+    """The Exudyn solve of the free DOFs: the output steps, the full displacement history (zero
+    at the held DOFs) and its rates (derived, or stored when not every step is). The system
+    and its stored sensor data are freed on return."""
     free = model.free_dofs
     first_row = source.row(0)
     exudyn_system = new_system()
@@ -282,21 +325,26 @@ def _integrate(
         full = np.zeros((values.shape[0], model.number_of_dofs))
         full[:, free] = values
         del values
-        histories[output] = full
-    if derived:
-        # Exudyn's initial accelerations: M a_0 = f_0 - K u_0 (at rest, v_0 = 0); zero at the
-        # held DOFs, as their displacements
-        mass = model.mass_matrix[free][:, free]
-        stiffness = model.stiffness_matrix[free][:, free]
-        initial = np.zeros(model.number_of_dofs)
-        force = (base + first_row)[free] - stiffness @ histories["displacement"][0, free]
-        initial[free] = scipy.sparse.linalg.spsolve(mass.tocsc(), force)
-        histories["velocity"], histories["acceleration"] = newmark_rates(
-            histories["displacement"], time_step, np.zeros(model.number_of_dofs), initial
-        )
-    for full in histories.values():
         full.setflags(write=False)
-    return step_numbers, histories
+        histories[output] = full
+    if not derived:
+        return (
+            step_numbers,
+            histories["displacement"],
+            (
+                histories["velocity"],
+                histories["acceleration"],
+            ),
+        )
+    # Exudyn's initial accelerations: M a_0 = f_0 - K u_0 (at rest, v_0 = 0); zero at the held
+    # DOFs, as their displacements
+    mass = model.mass_matrix[free][:, free]
+    stiffness = model.stiffness_matrix[free][:, free]
+    initial = np.zeros(model.number_of_dofs)
+    force = (base + first_row)[free] - stiffness @ histories["displacement"][0, free]
+    initial[free] = scipy.sparse.linalg.spsolve(mass.tocsc(), force)
+    rates = NewmarkRates(time_step, np.zeros(model.number_of_dofs), initial)
+    return step_numbers, histories["displacement"], rates
 
 
 def solve_passage(
@@ -364,7 +412,7 @@ def solve_passage(
 
     base = model.self_weight_vector(gravity) if gravity > 0 else np.zeros(model.number_of_dofs)
     started = wall_clock.perf_counter()
-    step_numbers, histories = _integrate(
+    step_numbers, displacement, rates = _integrate(
         model,
         source,
         base,
@@ -378,13 +426,7 @@ def solve_passage(
     element_loads = (
         source.loads.at_steps(step_numbers) if isinstance(source, _ElementLoads) else None
     )
-    values = read(
-        Readings.reactions(model),
-        **histories,
-        damping=damping,
-        gravity=gravity,
-        element_loads=element_loads,
-    )
+    values = _read(displacement, rates, Readings.reactions(model), damping, gravity, element_loads)
     if element_loads is None:  # a nodal load history: its loads at the held DOFs
         values -= source.columns(model.constrained_dofs)[step_numbers]
     reactions = {}
@@ -405,7 +447,7 @@ def solve_passage(
     )
     return BridgeResponse(
         time=times,
-        **histories,
+        displacement=displacement,
         reactions=reactions,
         model=model,
         time_step=time_step,
@@ -413,4 +455,5 @@ def solve_passage(
         gravity=float(gravity),
         element_loads=element_loads,
         metadata=metadata,
+        rates=rates,
     )

@@ -54,6 +54,7 @@ from ..arguments import choice
 from ..errors import ParameterError
 from ..quantities import Quantity
 from ..signals import low_pass
+from ..simulation import NewmarkRates
 from .beam import DOFS_PER_NODE, BeamModel
 from .moving_loads import LOAD_SCHEMES, ElementLoads, LoadScheme, MovingLoads
 from .parameters import DOF_NAMES
@@ -406,21 +407,28 @@ class Readings:
         for e, items in enumerate(by_element):
             table[e, : len(items)] = items
         flat, weights = [], []
-        for load in range(loads.element.shape[1]):
-            steps = np.flatnonzero(table[loads.element[:, load], 0] >= 0)  # on a reading's element
-            if steps.size == 0:
-                continue
-            index = table[loads.element[steps, load]]
+        on = np.flatnonzero(table[loads.elements, 0] >= 0)  # the pairs on a reading's element
+        for start in range(0, on.size, PAIR_BLOCK):
+            pairs = on[start : start + PAIR_BLOCK]
+            index = table[loads.elements[pairs]]
             valid = index >= 0
             safe = np.where(valid, index, 0)
-            contribution = np.einsum("tkj,tj->tk", rows[safe], loads.vectors[steps, load, :])
-            flat.append((steps[:, np.newaxis] * n_r + readings[safe])[valid])
+            contribution = np.einsum("tkj,tj->tk", rows[safe], loads.values[pairs])
+            flat.append((loads.steps[pairs, np.newaxis] * n_r + readings[safe])[valid])
             weights.append(-contribution[valid])
         if not flat:
             return np.zeros((n_t, n_r))
         return np.bincount(
             np.concatenate(flat), weights=np.concatenate(weights), minlength=n_t * n_r
         ).reshape(n_t, n_r)
+
+
+PAIR_BLOCK = 8192
+"""(step, load) pairs whose load terms are computed together: bounded temporaries."""
+
+RATE_BLOCK = 64
+"""Readings whose rates are derived together (:class:`railbridge.simulation.NewmarkRates`): the
+temporaries of a block are a few (n_t x 64) arrays, not (n_t x n_readings) ones."""
 
 
 def read(
@@ -434,6 +442,7 @@ def read(
     moving_loads: MovingLoads | None = None,
     scheme: LoadScheme = "consistent",
     element_loads: ElementLoads | None = None,
+    rates: NewmarkRates | None = None,
 ) -> np.ndarray:
     """The readings of full histories, (n_t, n_readings).
 
@@ -457,32 +466,62 @@ def read(
         The scheme the loads were applied with.
     element_loads : ElementLoads, optional
         The loads as element vectors, when already computed (instead of ``moving_loads``).
+    rates : NewmarkRates, optional
+        Instead of ``velocity`` and ``acceleration``: the displacements are a Newmark run's at
+        every step, and the damping and inertia terms are the rates of the readings'
+        displacement parts (the same numbers to round-off, without the full fields).
     """
     model = readings.model
     u = _check_history("displacement", displacement, model, "m, rad")
     if gravity < 0 or not np.isfinite(gravity):
         raise ParameterError(f"gravity must be >= 0 [m/s^2], got {gravity!r}")
+    if rates is not None and (velocity is not None or acceleration is not None):
+        raise ParameterError("give either rates or velocity and acceleration, not both")
     stiffness, viscous, inertia, constant = readings.matrices(damping, gravity)
-    values = u @ stiffness.T + constant
+    values = u @ stiffness.T
+    values += constant
+    kinds = np.array(readings.kinds)
+    if rates is not None:
+        for matrix, which in ((viscous, 0), (inertia, 1)):
+            if which == 0 and damping is None:
+                continue
+            used = np.flatnonzero(np.any(matrix != 0.0, axis=1))
+            for start in range(0, used.size, RATE_BLOCK):  # bounded temporaries
+                block = used[start : start + RATE_BLOCK]
+                values[:, block] += rates.of_reading(u, matrix[block], which)
+        values += _load_terms(readings, element_loads, moving_loads, scheme, u.shape[0])
+        return values
     if velocity is not None and damping is not None:
         values += _check_history("velocity", velocity, model, "m/s, rad/s") @ viscous.T
-    kinds = np.array(readings.kinds)
     if acceleration is not None:
         a = _check_history("acceleration", acceleration, model, "m/s^2, rad/s^2")
         values += a @ inertia.T
     elif np.any(kinds == "acceleration"):
         raise ParameterError("acceleration readings need the acceleration history")
+    values += _load_terms(readings, element_loads, moving_loads, scheme, u.shape[0])
+    return values
+
+
+def _load_terms(
+    readings: Readings,
+    element_loads: ElementLoads | None,
+    moving_loads: MovingLoads | None,
+    scheme: LoadScheme,
+    number_of_times: int,
+) -> np.ndarray | float:
+    """The moving loads' share of the readings (0.0 without loads)."""
+    model = readings.model
     if element_loads is None and moving_loads is not None:
         choice("scheme", scheme, LOAD_SCHEMES)
         element_loads = ElementLoads.of(model, moving_loads, scheme)
-    if element_loads is not None:
-        if element_loads.number_of_times != u.shape[0]:
-            raise ParameterError(
-                f"moving_loads must have the n_t = {u.shape[0]} times of displacement, got "
-                f"{element_loads.number_of_times}"
-            )
-        values += readings.load_terms(element_loads)
-    return values
+    if element_loads is None:
+        return 0.0
+    if element_loads.number_of_times != number_of_times:
+        raise ParameterError(
+            f"moving_loads must have the n_t = {number_of_times} times of displacement, got "
+            f"{element_loads.number_of_times}"
+        )
+    return readings.load_terms(element_loads)
 
 
 def quantity_readings(model: BeamModel, quantities: Sequence[Quantity]) -> Readings:

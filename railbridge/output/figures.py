@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator, NullLocator
 
 from ..io import atomic_path
 from ..loads import CONDENSED_LOADS
@@ -72,6 +73,27 @@ def fixed_margins(
         hspace=hspace / panel_height,
         wspace=wspace / panel_width,
     )
+
+
+def stacked_panels(figure: Figure, count: int) -> list[Any]:
+    """``count`` panels one above the other on one x axis, ticks on the bottom one only.
+
+    Not ``sharex``: shared axes share their tick locator, so every panel would build (and
+    draw) the hidden ticks, most of a stacked figure's time; here the upper panels have no x
+    ticks, the y axes at most five, and the x limits are set equal by :func:`align_x`."""
+    axes = list(figure.subplots(count, 1, squeeze=False)[:, 0])
+    for axis in axes:
+        axis.yaxis.set_major_locator(MaxNLocator(nbins=4))
+    for axis in axes[:-1]:
+        axis.xaxis.set_major_locator(NullLocator())
+    return axes
+
+
+def align_x(axes: list[Any]) -> None:
+    """The x limits of every panel set to those of all their data."""
+    lows, highs = zip(*(axis.get_xlim() for axis in axes), strict=True)
+    for axis in axes:
+        axis.set_xlim(min(lows), max(highs))
 
 
 def _body_extents(vehicle: Any) -> dict[str, tuple[float, float, float, float]]:
@@ -197,7 +219,7 @@ def plot_vehicle_run(run: Any, path: str | Path, title: str = "") -> Path:
     loads = run.condensed_loads()
     units = ("kN", "kN", "kN m", "kN m", "kN m")
     figure = Figure(figsize=(9.0, 11.0))
-    axes = figure.subplots(7, 1, sharex=True)
+    axes = stacked_panels(figure, 7)
     for i, name in enumerate(run.wheel_names):
         axes[0].plot(run.position, run.vertical_force[:, i] / 1e3, lw=0.8, label=name)
         axes[1].plot(run.position, run.lateral_force[:, i] / 1e3, lw=0.8)
@@ -208,6 +230,7 @@ def plot_vehicle_run(run: Any, path: str | Path, title: str = "") -> Path:
         axes[k + 2].plot(run.position, loads[:, k] / 1e3, lw=0.8, color="C3")
         axes[k + 2].set_ylabel(f"{name}\n[{unit}]")
     axes[-1].set_xlabel("track position of the car's centre [m] (the bridge spans 0 to L)")
+    align_x(axes)
     if title:
         figure.suptitle(title, fontsize=10)
     fixed_margins(figure, hspace=0.25)
@@ -241,7 +264,7 @@ def plot_histories(
     """
     count = len(histories)
     figure = Figure(figsize=(9.0, 1.5 * count + 0.8))
-    axes = figure.subplots(count, 1, sharex=True, squeeze=False)[:, 0]
+    axes = stacked_panels(figure, count)
     for axis, (name, values) in zip(axes, histories.items(), strict=True):
         scale, unit = display_scale(units[name])
         axis.plot(time, values * scale, lw=0.8, color="C0")
@@ -252,6 +275,7 @@ def plot_histories(
             axis.legend(fontsize=7, loc="upper right")
         axis.set_ylabel(f"{name}\n[{unit}]", fontsize=7)
     axes[-1].set_xlabel("time [s]")
+    align_x(axes)
     if title:
         figure.suptitle(title, fontsize=10)
     fixed_margins(figure, hspace=0.25)
@@ -313,12 +337,13 @@ def plot_envelopes(envelopes: dict[str, np.ndarray], path: str | Path, title: st
     """
     names = [k[: -len(" max")] for k in envelopes if k.endswith(" max")]
     figure = Figure(figsize=(8.0, 1.7 * len(names) + 0.8))
-    axes = figure.subplots(len(names), 1, sharex=True, squeeze=False)[:, 0]
+    axes = stacked_panels(figure, len(names))
     x = envelopes["x"]
     for axis, name in zip(axes, names, strict=True):
         axis.fill_between(x, envelopes[f"{name} min"], envelopes[f"{name} max"], alpha=0.4)
         axis.set_ylabel(name, fontsize=7)
     axes[-1].set_xlabel("x along the span [m]")
+    align_x(axes)
     if title:
         figure.suptitle(title, fontsize=10)
     fixed_margins(figure, hspace=0.25)
