@@ -35,7 +35,9 @@ hides a loss of accuracy.
   both load models, the results folder with its figures, the report), wall time, and
   ``railbridge_run_peak_memory_mb`` its peak resident memory;
 - ``sweep``: sweep throughput (full scenarios per minute, eight cars and the bridge, the study's
-  default bridge, pool start-up included) on one process and on all cores, and the speed-up;
+  default bridge, pool start-up included) of 12 scenarios on one process and on all cores, and
+  the speed-up; ``long_sweep_all_cores_per_minute`` the same for 48 scenarios on all cores (the
+  start-up spread over more of them, as in a study);
 - ``peak_memory_mb``: the peak resident memory of this process and ``peak_worker_memory_mb`` of
   the largest sweep worker.
 """
@@ -69,6 +71,9 @@ from railbridge.scenario import load_scenario
 from railbridge.study import study_spec, sweep
 from railbridge.study.executors import default_processes
 from railbridge.vehicles import run_on_rigid_deck, run_train
+
+LONG_SWEEP = 48
+"""Scenarios of the longer sweep on all cores (``sweep.long_sweep_all_cores_per_minute``)."""
 
 SINGLE_FORCE = 597.1e3
 """The single moving force [N] (one car's weight)."""
@@ -323,6 +328,9 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
     count = 2 if quick else 12
     single = sweep_throughput(count, 1)
     pool = sweep_throughput(count, None)
+    # a longer sweep on all cores: the workers' start-up (imports, the first scenario's
+    # caches) spread over more scenarios, as in a study
+    long = None if quick else sweep_throughput(LONG_SWEEP, None)
     worker_memory = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
     command_time, command_memory = command_run(repeat)
     car_time, car_run = best_time(
@@ -395,6 +403,11 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
             "all_cores_per_minute": pool["scenarios_per_minute"],
             "processes": pool["processes"],
             "speed_up": pool["scenarios_per_minute"] / single["scenarios_per_minute"],
+            "scenarios": count,
+            "long_sweep_scenarios": None if long is None else long["scenarios"],
+            "long_sweep_all_cores_per_minute": None
+            if long is None
+            else long["scenarios_per_minute"],
         },
         "single_moving_force": None if quick else single_moving_force(scenario, repeat),
         "hslm_check": hslm_check(quick),

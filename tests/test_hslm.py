@@ -190,3 +190,48 @@ def test_der_against_the_time_integration_at_resonance(span):
             assert estimate <= 0.1 * largest and integrated <= 0.1 * largest, number
         else:
             assert estimate == pytest.approx(integrated, rel=DER_TOLERANCE), number
+
+
+LIR_BAND = (0.0, 0.12)
+"""LIR against the first mode's time integration at the first resonance v = n_0 D, relative:
+measured +0.4 to +10.2 % on a 20 m span at 2 % damping and -1.5 to +10.2 % on the 30 m one (the
+free vibrations of the axles that have left, undamped while each crossed: mostly on the safe
+side); the lower end allows the -1.5 %."""
+
+
+@pytest.mark.parametrize("span", [SPAN, SimpleSpan(30.0, 4.0, 20_000.0, 0.015)], ids=["20m", "30m"])
+def test_lir_against_the_time_integration_at_resonance(span):
+    from railbridge.bridge.simple_span import der_acceleration, lir_acceleration
+
+    differences = []
+    for number in sorted(HSLM_A):
+        train = hslm_a(number)
+        speed = span.first_frequency * HSLM_A[number][1]  # v = n_0 D
+        ratio = span.span_length / HSLM_A[number][1]
+        if abs(math.cos(math.pi * ratio) / ((2 * ratio) ** 2 - 1)) < CANCELLATION:
+            # both methods: the span cancels the excitation (zero to round-off)
+            assert lir_acceleration(span, train, speed) < 1e-9
+            assert der_acceleration(span, train, speed) < 1e-9
+            continue
+        integrated = np.max(np.abs(simple_span_passage(span, train, speed, modes=1).acceleration))
+        differences.append(lir_acceleration(span, train, speed) / integrated - 1.0)
+    assert LIR_BAND[0] - 0.02 <= min(differences) and max(differences) <= LIR_BAND[1], differences
+
+
+def test_lir_of_one_axle_is_its_residual_vibration():
+    # one force crossing the span: the first mode's free vibration after it left, from the
+    # time integration (undamped; 400 steps a period, as Newmark's period error shifts the
+    # phase w L / 2 V on which the residual depends: 0.9 % at the default 80), against the
+    # closed form 8 P A / (m lambda)
+    from railbridge.axle_trains import AxleTrain
+    from railbridge.bridge.simple_span import lir_acceleration
+
+    span = SimpleSpan(20.0, 5.0, 15_000.0, 0.0)
+    force = AxleTrain("one", np.array([0.0]), np.array([170e3]))
+    for speed in (30.0, 55.0, 80.0):
+        response = simple_span_passage(
+            span, force, speed, modes=1, time_after=0.4, time_step=1 / 2000
+        )
+        after = response.time > span.span_length / speed + 1e-9
+        residual = np.max(np.abs(response.acceleration[after]))
+        assert lir_acceleration(span, force, speed) == pytest.approx(residual, rel=5e-3), speed

@@ -182,7 +182,7 @@ def evaluate(task: Mapping[str, Any]) -> Record:
     started = clock.perf_counter()
     record: Record = {"key": task["key"], "railbridge": __version__}
     try:
-        run = run_scenario(task["scenario"])
+        run = run_scenario(task["scenario"], envelopes=False)  # no column needs them
         outputs, units = scenario_outputs(run)
     except Exception as error:  # a failed scenario is recorded, with its message
         record.update(status="failed", error=f"{type(error).__name__}: {error}")
