@@ -45,6 +45,7 @@ __all__ = [
     "en1991_additional_damping",
     "en1991_annex_c_phi2",
     "en1991_damping",
+    "en1991_determinant_length",
     "en1991_dynamic_analysis_required",
     "en1991_frequency_limits",
     "en1991_phi2",
@@ -241,6 +242,33 @@ def _determinant_length(determinant_length: float) -> float:
             f"(sqrt(L_Phi) > {EN1991_ROOT_LENGTH_OFFSET}), got {determinant_length!r}"
         )
     return length
+
+
+EN1991_CONTINUOUS_FACTORS = {2: 1.2, 3: 1.3, 4: 1.4}
+"""EN 1991-2, Table 6.2, case 5.2: k of L_Phi = k L_m for a beam continuous over n spans (1.5
+for five or more)."""
+EN1991_CONTINUOUS_FACTOR_MANY = 1.5
+
+
+def en1991_determinant_length(spans: tuple[float, ...] | list[float]) -> float:
+    """EN 1991-2, 6.4.5.3, Table 6.2, cases 5.1 and 5.2: the determinant length L_Phi of a main
+    girder [m].
+
+    One span (simply supported): its length. A beam continuous over n spans: k L_m, L_m the mean
+    span, k = 1.2, 1.3, 1.4 for n = 2, 3, 4 and 1.5 for n >= 5, and at least the longest span.
+
+    Parameters
+    ----------
+    spans : sequence of float
+        The spans from the start [m].
+    """
+    lengths = [number("spans", length, "m", "positive") for length in spans]
+    if not lengths:
+        raise ParameterError("spans must list at least one span [m], got []")
+    if len(lengths) == 1:
+        return lengths[0]
+    factor = EN1991_CONTINUOUS_FACTORS.get(len(lengths), EN1991_CONTINUOUS_FACTOR_MANY)
+    return max(factor * sum(lengths) / len(lengths), max(lengths))
 
 
 def en1991_phi2(determinant_length: float) -> float:

@@ -45,6 +45,7 @@ from .codes import (
     en1990_deck_acceleration_limit,
     en1991_additional_damping,
     en1991_damping,
+    en1991_determinant_length,
     en1991_dynamic_analysis_required,
     en1991_phi2,
     en1991_phi3,
@@ -83,11 +84,16 @@ class TrainSweep:
     midspan_acceleration : numpy.ndarray
         The same at mid-span (the node nearest) [m/s^2].
     displacement : numpy.ndarray
-        The largest downward mid-span deflection at each speed [m] (a magnitude).
+        The largest downward mid-span deflection at each speed [m] (a magnitude; of the span
+        that deflects most, for several spans).
     static_displacement : float
-        The largest static mid-span deflection under the train [m].
+        The largest static mid-span deflection under the train [m] (of any span).
     resonant_speeds : numpy.ndarray
         n_0 D / i [m/s] (HSLM-A; empty for other trains).
+    span_displacements : numpy.ndarray, optional
+        (speeds, spans) the largest downward deflection at each span's middle [m].
+    span_static : numpy.ndarray, optional
+        (spans,) the largest static deflection at each span's middle [m].
     """
 
     train: str
@@ -97,11 +103,17 @@ class TrainSweep:
     displacement: np.ndarray
     static_displacement: float
     resonant_speeds: np.ndarray
+    span_displacements: np.ndarray | None = None
+    span_static: np.ndarray | None = None
 
     @property
     def phi_dynamic(self) -> float:
-        """phi'_dyn = max |y_dyn| / max |y_stat| - 1 of the mid-span deflection [-]."""
-        return float(np.max(self.displacement) / self.static_displacement - 1.0)
+        """phi'_dyn = max |y_dyn| / max |y_stat| - 1 of the mid-span deflection [-] (the largest
+        over the spans, each against its own static deflection)."""
+        if self.span_displacements is None or self.span_static is None:
+            return float(np.max(self.displacement) / self.static_displacement - 1.0)
+        ratios = np.max(self.span_displacements, axis=0) / self.span_static
+        return float(np.max(ratios) - 1.0)
 
 
 @dataclass(frozen=True)
@@ -202,12 +214,13 @@ def check_damping(model: BeamModel, ratio: float) -> tuple[RayleighDamping, floa
 
 def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
     """One train over its speeds (in a worker): ``task`` is (model, train, speeds [m/s],
-    damping, counting frequency [Hz], track eccentricity [m], resonant speeds [m/s])."""
-    model, train, speeds, damping, counting, eccentricity, resonant = task
+    damping, counting frequency [Hz], track eccentricity [m], resonant speeds [m/s], the x of
+    each span's middle [m])."""
+    model, train, speeds, damping, counting, eccentricity, resonant, middles = task
     step = 1.0 / (STEPS_PER_PERIOD * counting)
     nodes = model.node_positions
     length = float(nodes[-1] - nodes[0])
-    readings = Readings.displacements(model, np.array([length / 2]), "uz")
+    readings = Readings.displacements(model, np.asarray(middles, dtype=float), "uz")
     # the nodes' vertical accelerations are those of the kept modes: q'' times the shapes' uz
     vertical = np.array([model.dof(node, "uz") for node in range(1, nodes.size + 1)])
     accelerations, displacements, midspan = [], [], []
@@ -223,7 +236,7 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
             model, moving, step, damping=damping, gravity=0.0, families=FAMILIES
         )
         values = response.read(readings)
-        displacements.append(float(np.max(-values[:, 0])))
+        displacements.append(np.max(-values, axis=0))
         # EN 1990 A2.4.4.2.1: the modes up to the counting frequency (a truncation, not a filter)
         kept = response.basis.modes.frequencies <= counting * (1.0 + 1e-9)
         shapes = response.basis.modes.shapes[np.ix_(vertical, kept)]
@@ -233,15 +246,18 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
         if speed == speeds[0]:
             stiffness, *_ = readings.matrices(None, 0.0)
             flexibility = stiffness @ response.basis.flexibility
-            static = float(np.max(-response.element_loads.products(flexibility)[:, 0]))
+            static = np.max(-response.element_loads.products(flexibility), axis=0)
+    spans = np.array(displacements)
     return TrainSweep(
         train=train.name,
         speeds=np.asarray(speeds, dtype=float),
         acceleration=np.array(accelerations),
         midspan_acceleration=np.array(midspan),
-        displacement=np.array(displacements),
-        static_displacement=static,
+        displacement=np.max(spans, axis=1),
+        static_displacement=float(np.max(static)),
         resonant_speeds=resonant,
+        span_displacements=spans,
+        span_static=np.asarray(static, dtype=float),
     )
 
 
@@ -281,7 +297,11 @@ def check_bridge(
     choice("bridge_type", bridge_type, BRIDGE_TYPES)
     choice("track", track, TRACK_FORMS)
     line = number("line_speed", line_speed, "m/s", "positive")
-    span = bridge.geometry.span_length
+    geometry = bridge.geometry
+    # Table 6.6 and eq. (6.13) by span: the longest of several (the lowest damping)
+    span = max(geometry.span_lengths)
+    supports = geometry.support_positions
+    middles = [(a + b) / 2 for a, b in zip(supports[:-1], supports[1:], strict=True)]
     ratio = (
         en1991_damping(bridge_type, span) + en1991_additional_damping(span)
         if damping_ratio is None
@@ -301,7 +321,16 @@ def check_bridge(
         )
         speeds = en1991_speed_range(line, step=speed_step, resonant_speeds=resonant)
         tasks.append(
-            (model, train, speeds, damping, counting, bridge.geometry.track_eccentricity, resonant)
+            (
+                model,
+                train,
+                speeds,
+                damping,
+                counting,
+                geometry.track_eccentricity,
+                resonant,
+                middles,
+            )
         )
     sweeps = []
     with ProcessPoolExecutor(processes) if processes > 1 else contextlib.nullcontext() as pool:
@@ -309,7 +338,7 @@ def check_bridge(
             sweeps.append(sweep)
             if progress:
                 progress(f"{sweep.train}: {sweep.speeds.size} speeds")
-    determinant = span  # a simply supported span: L_Phi = L (EN 1991-2 Table 6.2, case 5.1)
+    determinant = en1991_determinant_length(geometry.span_lengths)  # Table 6.2, 5.1 and 5.2
     return BridgeCheck(
         bridge=bridge.meta.name,
         line_speed=line,
@@ -317,7 +346,9 @@ def check_bridge(
         counting_frequency=counting,
         damping_ratio=ratio,
         acceleration_limit=en1990_deck_acceleration_limit(track),
-        required=en1991_dynamic_analysis_required(line, span, first),
+        required=en1991_dynamic_analysis_required(
+            line, span, first, continuous=geometry.number_of_spans > 1
+        ),
         phi2=en1991_phi2(determinant),
         phi3=en1991_phi3(determinant),
         sweeps=tuple(sweeps),

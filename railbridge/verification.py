@@ -810,6 +810,96 @@ def _der_checks() -> tuple[list[Check], dict]:
     return checks, {}
 
 
+LIR_TOLERANCE = 0.12
+"""LIR (a simplified method) against the time integration of the first mode at resonance: an
+approximation, mostly on the safe side; the test records the measured band."""
+
+
+def _lir_checks() -> tuple[list[Check], dict]:
+    from .bridge.simple_span import lir_acceleration
+
+    checks = []
+    for number in sorted(HSLM_A):
+        train = hslm_a(number)
+        speed = HSLM_SPAN.first_frequency * HSLM_A[number][1]
+        integrated = float(
+            np.max(np.abs(simple_span_passage(HSLM_SPAN, train, speed, modes=1).acceleration))
+        )
+        checks.append(
+            _relative(
+                f"HSLM-A{number} at its resonance n_0 D = {speed * 3.6:.0f} km/h: LIR against "
+                f"the first mode's time integration",
+                lir_acceleration(HSLM_SPAN, train, speed),
+                integrated,
+                "m/s^2",
+                LIR_TOLERANCE,
+            )
+        )
+    return checks, {}
+
+
+CLAMPED_PINNED_ROOT = 3.926602312
+"""lambda L of the first mode of a clamped-pinned Euler-Bernoulli beam (Blevins, table 8-1)."""
+
+MULTI_SPAN_TOLERANCE = 0.005
+"""Frequencies of the continuous beam [-] (the reactions: round-off, 1e-9)."""
+
+
+def three_moment_reactions(
+    force: float, position: float, first: float, second: float
+) -> tuple[float, float, float]:
+    """Reactions (start, pier, end) [N] of a beam continuous over two spans under a downward
+    force at ``position`` from the start of the first span, by Clapeyron's three-moment
+    equation: the pier moment M_B = -P a (L1^2 - a^2) / (2 L1 (L1 + L2)) (Timoshenko and Young,
+    Theory of Structures, 1965, 10.3)."""
+    moment = -force * position * (first**2 - position**2) / (2 * first * (first + second))
+    start = force * (first - position) / first + moment / first
+    end = moment / second
+    return start, force - start - end, end
+
+
+def _multi_span_checks() -> tuple[list[Check], dict]:
+    bridge = load_bridge("box-girder-2x18m")
+    model = beam_model(bridge)
+    section, length = bridge.section, 18.0
+    stiffness = bridge.material.elastic_modulus * section.vertical_bending_inertia
+    speed = math.sqrt(stiffness / section.mass_per_length) / (2 * math.pi)
+    vertical = beam_modes(model, 12).family("vertical bending")
+    checks = [
+        _relative(
+            "two equal spans: vertical bending 1 (antisymmetric: a pinned span)",
+            vertical[0],
+            (math.pi / length) ** 2 * speed,
+            "Hz",
+            MULTI_SPAN_TOLERANCE,
+        ),
+        _relative(
+            "two equal spans: vertical bending 2 (symmetric: a clamped-pinned span)",
+            vertical[1],
+            (CLAMPED_PINNED_ROOT / length) ** 2 * speed,
+            "Hz",
+            MULTI_SPAN_TOLERANCE,
+        ),
+    ]
+    force, position = 500e3, 6.0
+    node = int(np.argmin(np.abs(model.node_positions - position))) + 1
+    loads = np.zeros(model.number_of_dofs)
+    loads[model.dof(node, "uz")] = -force
+    reactions = model.reactions(model.static_solution(loads), loads)
+    expected = three_moment_reactions(force, position, length, length)
+    for name, value in zip(("start uz", "pier 1 uz", "end uz"), expected, strict=True):
+        checks.append(
+            _relative(
+                f"500 kN at 6 m: reaction {name} (three-moment equation)",
+                reactions[name],
+                value,
+                "N",
+                1e-9,
+            )
+        )
+    return checks, {}
+
+
 def en1991_checks() -> tuple[list[Check], dict]:
     """The EN 1991-2 check's passage on the paper's deck (its FE beam's modes to 700 Hz, the
     static correction, the modes to the counting frequency for the acceleration) against the
@@ -823,7 +913,16 @@ def en1991_checks() -> tuple[list[Check], dict]:
     train = hslm_a(1)
     speeds = np.array([50.0, 59.75, 80.0])  # 59.75 m/s: the resonance n_0 D = 3.32 x 18
     sweep = train_sweep(
-        (model, train, speeds, damping, counting, bridge.geometry.track_eccentricity, np.array([]))
+        (
+            model,
+            train,
+            speeds,
+            damping,
+            counting,
+            bridge.geometry.track_eccentricity,
+            np.array([]),
+            [bridge.geometry.span_length / 2],
+        )
     )
     span = bridge.geometry.span_length
     simple = SimpleSpan(span, first, bridge.section.mass_per_length, 0.01)
@@ -989,6 +1088,25 @@ SECTIONS: tuple[Section, ...] = (
         _der_checks,
         "5 %: DER is an approximation (measured +1.2 to +3.6 % here; -2.5 to +4.7 % on a 30 m "
         "span, and zero where the span cancels the excitation: tests/test_hslm.py)",
+    ),
+    Section(
+        "LIR, the second simplified method, against the time integration",
+        "The LIR estimate (the residual vibrations of the axles that have left, derived from the "
+        "first mode in railbridge.bridge.simple_span.lir_acceleration) against Newmark's "
+        "recurrence on the first closed-form mode of the 20 m, 5 Hz, 15 t/m, 1 % span, each "
+        "HSLM-A train at v = n_0 D.",
+        _lir_checks,
+        "12 %: LIR is an approximation (measured +0.4 to +10.2 %, mostly high; for one axle it "
+        "is the exact residual vibration: tests/test_hslm.py)",
+    ),
+    Section(
+        "A beam continuous over two spans",
+        "The paper's section on two 18 m spans (models/bridges/box-girder-2x18m.toml): its "
+        "first two vertical bending frequencies against a pinned and a clamped-pinned span "
+        "(Blevins, Formulas for Natural Frequency and Mode Shape, 1979, table 8-1), its static "
+        "reactions against Clapeyron's three-moment equation.",
+        _multi_span_checks,
+        "issue 12: 0.5 % on the frequencies; round-off (1e-9) on the reactions",
     ),
     Section(
         "The EN 1991-2 check's passage",

@@ -142,7 +142,7 @@ def test_the_vertical_modes_alone_give_the_vertical_response_of_all(paper_deck, 
     import railbridge.en1991 as en1991
 
     bridge, model, damping, _, counting = paper_deck
-    task = (model, hslm_a(4), np.array([70.0]), damping, counting, 2.4, np.array([]))
+    task = (model, hslm_a(4), np.array([70.0]), damping, counting, 2.4, np.array([]), [18.0])
     vertical = train_sweep(task)
     monkeypatch.setattr(en1991, "FAMILIES", None)
     every = train_sweep(task)

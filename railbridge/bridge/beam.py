@@ -245,12 +245,13 @@ class BeamModel:
     stiffness_matrix : scipy.sparse.csr_matrix
         Global stiffness matrix [N/m, N, N m].
     constrained_dofs : numpy.ndarray
-        Global indices of the DOFs held by the bearings, start support first [-].
+        Global indices of the DOFs held by the bearings: the start, the piers from the start,
+        the end [-].
     free_dofs : numpy.ndarray
         Global indices of all other DOFs [-].
     constrained_names : tuple of str
-        Name of each constrained DOF, ``"start uz"``, ``"end uy"``, ... in the order of
-        ``constrained_dofs``.
+        Name of each constrained DOF, ``"start uz"``, ``"pier 1 uz"``, ``"end uy"``, ... in the
+        order of ``constrained_dofs``.
     element_stiffness, element_mass : numpy.ndarray
         (n_elements, 12, 12) each element's matrices in global axes, first node then second
         [N/m, N, N m] and [kg, kg m, kg m^2].
@@ -283,46 +284,62 @@ class BeamModel:
             raise ParameterError(f"bridge must be a railbridge Bridge, got {type(bridge).__name__}")
         choice("rotary_inertia", rotary_inertia, ROTARY_INERTIA_READINGS)
         section, geometry = bridge.section, bridge.geometry
-        element_stiffness, element_mass = element_matrices(
-            length=geometry.element_length,
-            elastic_modulus=bridge.material.elastic_modulus,
-            shear_modulus=bridge.material.shear_modulus,
-            area=section.area,
-            vertical_bending_inertia=section.vertical_bending_inertia,
-            lateral_bending_inertia=section.lateral_bending_inertia,
-            torsion_constant=section.torsion_constant,
-            mass_per_length=section.mass_per_length,
-            torsional_mass_inertia=section.torsional_mass_inertia,
-            bending_mass_inertia=section.bending_mass_inertia,
-            rotary_inertia=rotary_inertia,
-        )
+        positions = np.array(geometry.node_positions)
+        lengths = np.diff(positions)
+        # one pair of matrices per distinct element length (one for a single span)
+        distinct: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+        for length in np.unique(np.round(lengths, 12)):
+            distinct[float(length)] = element_matrices(
+                length=float(length),
+                elastic_modulus=bridge.material.elastic_modulus,
+                shear_modulus=bridge.material.shear_modulus,
+                area=section.area,
+                vertical_bending_inertia=section.vertical_bending_inertia,
+                lateral_bending_inertia=section.lateral_bending_inertia,
+                torsion_constant=section.torsion_constant,
+                mass_per_length=section.mass_per_length,
+                torsional_mass_inertia=section.torsional_mass_inertia,
+                bending_mass_inertia=section.bending_mass_inertia,
+                rotary_inertia=rotary_inertia,
+            )
         number_of_elements = geometry.number_of_elements
+        pairs = [distinct[float(length)] for length in np.round(lengths, 12)]
+        if len(distinct) == 1:  # a view of one pair, as before
+            element_stiffness = np.broadcast_to(pairs[0][0], (number_of_elements, 12, 12))
+            element_mass = np.broadcast_to(pairs[0][1], (number_of_elements, 12, 12))
+        else:
+            element_stiffness = np.stack([k for k, _ in pairs])
+            element_mass = np.stack([m for _, m in pairs])
         size = geometry.number_of_nodes * DOFS_PER_NODE
-        local = np.arange(_ELEMENT_DOFS)
-        rows, cols, stiffness_values, mass_values = [], [], [], []
-        for element in range(number_of_elements):
-            indices = element * DOFS_PER_NODE + local
-            row, col = np.meshgrid(indices, indices, indexing="ij")
-            rows.append(row.ravel())
-            cols.append(col.ravel())
-            stiffness_values.append(element_stiffness.ravel())
-            mass_values.append(element_mass.ravel())
-        row_index, col_index = np.concatenate(rows), np.concatenate(cols)
+        indices = np.arange(number_of_elements)[:, np.newaxis] * DOFS_PER_NODE + np.arange(
+            _ELEMENT_DOFS
+        )
+        row_index = np.repeat(indices, _ELEMENT_DOFS, axis=1).ravel()
+        col_index = np.tile(indices, (1, _ELEMENT_DOFS)).ravel()
         stiffness = scipy.sparse.coo_matrix(
-            (np.concatenate(stiffness_values), (row_index, col_index)), shape=(size, size)
+            (element_stiffness.ravel(), (row_index, col_index)), shape=(size, size)
         ).tocsr()
         mass = scipy.sparse.coo_matrix(
-            (np.concatenate(mass_values), (row_index, col_index)), shape=(size, size)
+            (element_mass.ravel(), (row_index, col_index)), shape=(size, size)
         ).tocsr()
 
+        supports = geometry.support_positions
+        nodes = [int(np.argmin(np.abs(positions - x))) + 1 for x in supports]
+        held = (
+            [("start", nodes[0], bridge.supports.start)]
+            + [
+                (f"pier {k}", node, bridge.supports.intermediate)
+                for k, node in enumerate(nodes[1:-1], start=1)
+            ]
+            + [("end", nodes[-1], bridge.supports.end)]
+        )
         constrained, names = [], []
-        for support, node in (("start", 1), ("end", geometry.number_of_nodes)):
-            for dof_name in getattr(bridge.supports, support):
+        for support, node, dofs in held:
+            for dof_name in dofs:
                 constrained.append((node - 1) * DOFS_PER_NODE + DOF_NAMES.index(dof_name))
                 names.append(f"{support} {dof_name}")
         constrained_dofs = np.array(constrained, dtype=int)
         free_dofs = np.setdiff1d(np.arange(size), constrained_dofs)
-        positions = np.linspace(0.0, geometry.span_length, geometry.number_of_nodes)
         return cls(
             node_positions=_read_only(positions),
             mass_matrix=mass,
@@ -330,12 +347,8 @@ class BeamModel:
             constrained_dofs=_read_only(constrained_dofs),
             free_dofs=_read_only(free_dofs),
             constrained_names=tuple(names),
-            element_stiffness=_read_only(
-                np.broadcast_to(element_stiffness, (number_of_elements, *element_stiffness.shape))
-            ),
-            element_mass=_read_only(
-                np.broadcast_to(element_mass, (number_of_elements, *element_mass.shape))
-            ),
+            element_stiffness=_read_only(element_stiffness),
+            element_mass=_read_only(element_mass),
             rotary_inertia=rotary_inertia,
         )
 

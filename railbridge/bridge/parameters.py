@@ -88,23 +88,39 @@ class BridgeSection(Parameters):
         return self.mass_per_length / self.area
 
 
+SPAN_SUM_TOLERANCE = 1e-9
+"""Relative tolerance [-] of the spans' sum against ``span_length``: round-off of the file's
+decimals."""
+
+MINIMUM_ELEMENTS_PER_SPAN = 2
+"""Elements each span needs at least [-] (a node at its middle)."""
+
+
 @dataclass(frozen=True, slots=True)
 class BridgeGeometry(Parameters):
-    """Span and discretisation.
+    """Span(s) and discretisation.
 
     Parameters
     ----------
     span_length : float
-        Distance between the bearings L [m].
+        Length of the deck between its end bearings L [m]: the span of a simply supported deck,
+        the sum of the spans of a continuous one.
     number_of_elements : int
-        Number of beam elements along the span [-].
+        Number of beam elements along the deck [-], shared among the spans in proportion to their
+        lengths (the largest remainders rounded up), so that every support is a node.
     track_eccentricity : float
         Lateral distance of the track axis from the deck axis, positive to the left (+y) [m].
+    spans : tuple of float, optional
+        The spans of a beam continuous over intermediate supports, from the start [m]; their
+        sum must be ``span_length``. None (the default): one span.
     """
 
     span_length: float = quantity("m", bounds=(1.0, 2000.0), usual=(5.0, 300.0))
     number_of_elements: int = quantity("-", bounds=(1, 20000), usual=(4, 2000))
     track_eccentricity: float = quantity("m", "any", bounds=(-50.0, 50.0), usual=(-10.0, 10.0))
+    spans: tuple[float, ...] | None = quantity(
+        "m", default=None, bounds=(1.0, 2000.0), usual=(5.0, 300.0)
+    )
 
     def _check(self) -> None:
         if not isinstance(self.number_of_elements, int):
@@ -112,11 +128,69 @@ class BridgeGeometry(Parameters):
                 "BridgeGeometry.number_of_elements must be an integer [-], "
                 f"got {self.number_of_elements!r}"
             )
+        if self.spans is None:
+            return
+        if len(self.spans) < 1:
+            raise ParameterError("BridgeGeometry.spans must list at least one span [m], got []")
+        total = sum(self.spans)
+        if abs(total - self.span_length) > SPAN_SUM_TOLERANCE * self.span_length:
+            raise ParameterError(
+                f"BridgeGeometry.spans must add up to span_length = {self.span_length:g} m, "
+                f"got {list(self.spans)} (sum {total:g} m)"
+            )
+        fewest = min(self.elements_per_span)
+        if fewest < MINIMUM_ELEMENTS_PER_SPAN:
+            raise ParameterError(
+                f"BridgeGeometry.number_of_elements = {self.number_of_elements} leaves a span of "
+                f"{min(self.spans):g} m with {fewest} element(s); each span needs at least "
+                f"{MINIMUM_ELEMENTS_PER_SPAN} [-]"
+            )
+
+    @property
+    def span_lengths(self) -> tuple[float, ...]:
+        """Each span's length, from the start [m] (one for a simply supported deck)."""
+        return (float(self.span_length),) if self.spans is None else tuple(self.spans)
+
+    @property
+    def number_of_spans(self) -> int:
+        """Number of spans [-]."""
+        return len(self.span_lengths)
+
+    @property
+    def support_positions(self) -> tuple[float, ...]:
+        """x of every support, the start bearing first and the end bearing last [m]."""
+        positions = [0.0]
+        for length in self.span_lengths:
+            positions.append(positions[-1] + length)
+        positions[-1] = float(self.span_length)  # exactly, not the sum's round-off
+        return tuple(positions)
+
+    @property
+    def elements_per_span(self) -> tuple[int, ...]:
+        """Elements of each span [-]: ``number_of_elements`` shared in proportion to the spans,
+        the largest remainders rounded up (so they add up)."""
+        lengths = self.span_lengths
+        exact = [self.number_of_elements * length / self.span_length for length in lengths]
+        counts = [int(value) for value in exact]
+        order = sorted(range(len(lengths)), key=lambda i: exact[i] - counts[i], reverse=True)
+        for i in order[: self.number_of_elements - sum(counts)]:
+            counts[i] += 1
+        return tuple(counts)
+
+    @property
+    def node_positions(self) -> tuple[float, ...]:
+        """x of every node [m]: each span divided evenly."""
+        supports = self.support_positions
+        positions = [0.0]
+        for k, count in enumerate(self.elements_per_span):
+            start, end = supports[k], supports[k + 1]
+            positions += [start + (end - start) * i / count for i in range(1, count)] + [end]
+        return tuple(positions)
 
     @property
     def element_length(self) -> float:
-        """Length of one element [m]."""
-        return self.span_length / self.number_of_elements
+        """Length of one element [m] (of the first span when the spans' elements differ)."""
+        return self.span_lengths[0] / self.elements_per_span[0]
 
     @property
     def number_of_nodes(self) -> int:
@@ -126,7 +200,8 @@ class BridgeGeometry(Parameters):
 
 @dataclass(frozen=True, slots=True)
 class Supports(Parameters):
-    """Bearings: the nodal degrees of freedom held at the first and the last node.
+    """Bearings: the nodal degrees of freedom held at the first and the last node, and at the
+    intermediate supports of a continuous deck.
 
     Parameters
     ----------
@@ -134,13 +209,18 @@ class Supports(Parameters):
         DOFs held at node 1, from ``ux uy uz rx ry rz``.
     end : tuple of str
         DOFs held at the last node.
+    intermediate : tuple of str
+        DOFs held at each intermediate support (``geometry.spans``), the deck's reactions named
+        ``"pier 1 uz"``, ... from the start; by default vertical, lateral and twist, free
+        longitudinally and in bending (sliding bearings on the piers).
     """
 
     start: tuple[str, ...] = ("ux", "uy", "uz", "rx")
     end: tuple[str, ...] = ("uy", "uz", "rx")
+    intermediate: tuple[str, ...] = ("uy", "uz", "rx")
 
     def _check(self) -> None:
-        for name in ("start", "end"):
+        for name in ("start", "end", "intermediate"):
             held = getattr(self, name)
             for dof in held:
                 check_choice(f"Supports.{name} degree of freedom", dof, DOF_NAMES)
@@ -201,7 +281,8 @@ class BridgeDamping(Parameters):
 
 @dataclass(frozen=True, slots=True)
 class Bridge:
-    """A simply supported beam bridge: the paper's Table 2 deck.
+    """A beam bridge: simply supported (the paper's Table 2 deck) or continuous over
+    intermediate supports (``geometry.spans``).
 
     Parameters
     ----------
