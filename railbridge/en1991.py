@@ -19,10 +19,8 @@ damping). The self weight is left out (the check is on the traffic's dynamic par
 
 from __future__ import annotations
 
-import contextlib
 import math
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,7 +32,7 @@ from .bridge.beam import BeamModel, beam_model
 from .bridge.damping import RayleighDamping, rayleigh_coefficients
 from .bridge.modal_passage import solve_modal_passage
 from .bridge.modes import beam_modes
-from .bridge.moving_loads import MovingLoads
+from .bridge.moving_loads import constant_force_pairs
 from .bridge.parameters import Bridge
 from .bridge.sections import Readings
 from .budget import check_eigen_analysis
@@ -51,6 +49,7 @@ from .codes import (
     en1991_phi3,
     en1991_speed_range,
 )
+from .study.executors import LocalPool
 
 __all__ = ["BridgeCheck", "TrainSweep", "check_bridge", "check_damping", "train_sweep"]
 
@@ -228,12 +227,19 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
     static = 0.0
     for speed in speeds:
         duration = (length + train.length) / speed + TIME_AFTER
-        time = np.arange(int(math.ceil(duration / step)) + 1) * step
-        moving = MovingLoads.constant_forces(
-            time, speed, train.positions, train.loads, eccentricity=eccentricity
+        # the pairs on the span only (the train is ten times the span): the same element loads
+        # as MovingLoads.constant_forces on the grid 0, h, 2 h, ...
+        pairs = constant_force_pairs(
+            model,
+            int(math.ceil(duration / step)) + 1,
+            step,
+            speed,
+            train.positions,
+            train.loads,
+            eccentricity=eccentricity,
         )
         response = solve_modal_passage(
-            model, moving, step, damping=damping, gravity=0.0, families=FAMILIES
+            model, pairs, step, damping=damping, gravity=0.0, families=FAMILIES
         )
         values = response.read(readings)
         displacements.append(np.max(-values, axis=0))
@@ -259,6 +265,37 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
         span_displacements=spans,
         span_static=np.asarray(static, dtype=float),
     )
+
+
+def _sweeps(
+    tasks: list[tuple[Any, ...]], processes: int, progress: Callable[[str], None] | None
+) -> list[TrainSweep]:
+    """Each task's train sweep, in the tasks' order: here, or on the study's local pool (spawned
+    workers with one BLAS thread each: forked ones with the default two ran each train at half
+    speed on this 2-core machine, slower than one process)."""
+
+    def report(sweep: TrainSweep) -> None:
+        if progress:
+            progress(f"{sweep.train}: {sweep.speeds.size} speeds")
+
+    if processes <= 1:
+        out = []
+        for task in tasks:
+            out.append(train_sweep(task))
+            report(out[-1])
+        return out
+    pool = LocalPool(processes)
+    try:
+        handles = [pool.submit(train_sweep, task, str(index)) for index, task in enumerate(tasks)]
+        done = {}
+        for handle, result, error in pool.completed(handles):
+            if error is not None:
+                raise error
+            done[handle] = result
+            report(result)
+        return [done[handle] for handle in handles]
+    finally:
+        pool.close(wait=False)
 
 
 def check_bridge(
@@ -332,12 +369,7 @@ def check_bridge(
                 middles,
             )
         )
-    sweeps = []
-    with ProcessPoolExecutor(processes) if processes > 1 else contextlib.nullcontext() as pool:
-        for sweep in (pool.map if pool is not None else map)(train_sweep, tasks):
-            sweeps.append(sweep)
-            if progress:
-                progress(f"{sweep.train}: {sweep.speeds.size} speeds")
+    sweeps = _sweeps(tasks, processes, progress)
     determinant = en1991_determinant_length(geometry.span_lengths)  # Table 6.2, 5.1 and 5.2
     return BridgeCheck(
         bridge=bridge.meta.name,

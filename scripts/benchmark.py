@@ -28,9 +28,9 @@ hides a loss of accuracy.
   ``modal_vs_fe_relative_difference`` per history (with the deck acceleration counted to 30 Hz);
 - ``full_run_s``: ``run_scenario`` of the paper's n = 5 scenario (eight cars and the bridge), and
   with the modal bridge;
-- ``hslm_check``: the EN 1991-2 check (``railbridge check``) of one HSLM-A train over the speed
-  range of a 350 km/h line on the paper's bridge, one process, and the estimate for all ten
-  trains on all cores;
+- ``hslm_check``: the EN 1991-2 check (``railbridge check``) of the paper's bridge for a 350 km/h
+  line, the ten HSLM-A trains over the speed range in 1 km/h steps on all cores: its wall time
+  and the core time per passage;
 - ``railbridge_run_s``: ``railbridge run paper-n5`` as a command in a fresh process (imports,
   both load models, the results folder with its figures, the report), wall time, and
   ``railbridge_run_peak_memory_mb`` its peak resident memory;
@@ -294,25 +294,30 @@ def car_fast_vs_reference(fast: Any, reference: Any) -> float:
 
 
 def hslm_check(quick: bool) -> dict[str, Any]:
-    """One HSLM-A train (A1) over the EN 1991-2 speed range of a 350 km/h line on the paper's
-    bridge (1 km/h steps, refined near the resonant speeds; 20 km/h with ``quick``), one
-    process, and the estimate of the whole check (ten trains on all cores) from it."""
+    """The EN 1991-2 check of the paper's bridge for a 350 km/h line, as ``railbridge check``
+    runs it: the ten HSLM-A trains from 40 m/s to 420 km/h in 1 km/h steps (refined near the
+    resonant speeds) on all cores, wall time; with ``quick``, one train in 20 km/h steps."""
     from railbridge.axle_trains import hslm_a
     from railbridge.bridge import load_bridge
     from railbridge.en1991 import check_bridge
 
     bridge = load_bridge("box-girder-36m")
-    step = (20.0 if quick else 1.0) / 3.6
-    started = time.perf_counter()
-    check = check_bridge(bridge, 350 / 3.6, speed_step=step, trains=[hslm_a(1)])
-    elapsed = time.perf_counter() - started
     processes = os.cpu_count() or 1
+    options = (
+        {"speed_step": 20.0 / 3.6, "trains": [hslm_a(1)], "processes": 1}
+        if quick
+        else {"speed_step": 1.0 / 3.6, "processes": processes}
+    )
+    started = time.perf_counter()
+    check = check_bridge(bridge, 350 / 3.6, **options)
+    elapsed = time.perf_counter() - started
+    passages = sum(sweep.speeds.size for sweep in check.sweeps)
     return {
-        "speeds": int(check.sweeps[0].speeds.size),
-        "one_train_s": elapsed,
-        "per_passage_s": elapsed / check.sweeps[0].speeds.size,
-        "ten_trains_all_cores_estimate_s": 10 * elapsed / processes,
-        "processes": processes,
+        "trains": len(check.sweeps),
+        "passages": passages,
+        "wall_time_s": elapsed,
+        "processes": options["processes"],
+        "per_passage_core_s": elapsed * options["processes"] / passages,
     }
 
 

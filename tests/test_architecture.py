@@ -40,13 +40,13 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     # 4: the load models; the scenario that ties the models together
     ("load_models", "scenario"),
     # 5
-    ("assessment", "budget", "en1991"),
+    ("assessment", "budget"),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run
     ("output", "paper"),
-    # 8
-    ("study",),
+    # 8: studies: sweeps, searches, maps, and the EN 1991-2 check (trains over speeds)
+    ("study", "en1991"),
     # 9: the checks of the verification manual (they run the whole chain)
     ("verification",),
     # 10

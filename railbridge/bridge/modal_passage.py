@@ -403,7 +403,7 @@ def newmark_recurrence(
 
 def solve_modal_passage(
     model: BeamModel,
-    moving: MovingLoads,
+    moving: MovingLoads | ElementLoads,
     time_step: float,
     *,
     scheme: LoadScheme = "consistent",
@@ -420,8 +420,10 @@ def solve_modal_passage(
     ----------
     model : BeamModel
         The assembled beam.
-    moving : MovingLoads
-        The loads; ``moving.time`` must be a uniform grid of step ``time_step``.
+    moving : MovingLoads or ElementLoads
+        The loads; ``moving.time`` must be a uniform grid of step ``time_step``. Or the loads
+        already as element loads on the steps 0, h, 2 h, ... (with ``scheme`` theirs), as
+        :func:`railbridge.bridge.moving_loads.constant_force_pairs` builds them.
     time_step : float
         Integration step [s].
     scheme : {"consistent", "node"}
@@ -451,7 +453,15 @@ def solve_modal_passage(
         raise ParameterError(f"model must be a BeamModel, got {type(model).__name__}")
     time_step = number("time_step", time_step, "s", "positive")
     gravity = number("gravity", gravity, "m/s^2", "non_negative")
-    check_load_grid(moving, time_step)
+    if isinstance(moving, ElementLoads):
+        if moving.model is not model or moving.scheme != scheme:
+            raise ParameterError(
+                "moving: element loads of another beam or load scheme than the passage's"
+            )
+        times = np.arange(moving.number_of_times) * time_step
+    else:
+        check_load_grid(moving, time_step)
+        times = moving.time.copy()
     choice("integrator", integrator, MODAL_INTEGRATORS)
     basis = modal_basis(
         model, float(cutoff_frequency), None if families is None else tuple(families)
@@ -459,12 +469,14 @@ def solve_modal_passage(
     omega = basis.omega
     alpha, beta = damping if damping is not None else (0.0, 0.0)
     started = wall_clock.perf_counter()
-    element_loads = ElementLoads.of(model, moving, scheme)
+    element_loads = (
+        moving if isinstance(moving, ElementLoads) else ElementLoads.of(model, moving, scheme)
+    )
     modal_loads = element_loads.products(basis.modes.shapes.T)
     step = newmark_recurrence if integrator == "recurrence" else exudyn_newmark
     q, q_t, q_tt = step(modal_loads, omega, alpha + beta * omega**2, time_step)
     response = ModalResponse(
-        time=moving.time.copy(),
+        time=times,
         coordinates=q,
         velocities=q_t,
         accelerations=q_tt,
@@ -476,7 +488,7 @@ def solve_modal_passage(
         time_step=time_step,
     )
     metadata = solver_metadata(
-        number_of_steps=moving.number_of_times - 1,
+        number_of_steps=times.size - 1,
         damping=(alpha, beta),
         gravity=gravity,
         wall_time=wall_clock.perf_counter() - started,

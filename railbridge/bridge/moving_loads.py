@@ -39,6 +39,7 @@ __all__ = [
     "LoadScheme",
     "MovingLoads",
     "axis_loads",
+    "constant_force_pairs",
     "element_load_vectors",
     "on_span_vectors",
     "nodal_loads",
@@ -317,16 +318,88 @@ def on_span_vectors(
     """:func:`element_load_vectors` for the (step, load) pairs on the span only: the pairs
     (step indices, load indices), each pair's element (0-based) and its 12 element load values
     (n_pairs, 12) [N, N m]. A long train has most of its loads off a short span at any time."""
-    positions = np.asarray(model.node_positions, dtype=float)
-    span_length = float(positions[-1])
-    number_of_elements = positions.size - 1
+    span_length = float(model.node_positions[-1])
     x_all = moving.position
     where = np.nonzero((x_all >= 0.0) & (x_all <= span_length))
-    x = x_all[where]
+    element_on, vectors_on = _pair_vectors(
+        model, x_all[where], _axis_loads_at(moving, where), scheme
+    )
+    return where, element_on, vectors_on
+
+
+def constant_force_pairs(
+    model: BeamModel,
+    number_of_times: int,
+    time_step: float,
+    speed: float,
+    axle_offsets: np.ndarray,
+    axle_loads: np.ndarray,
+    eccentricity: float = 0.0,
+    scheme: LoadScheme = "consistent",
+) -> ElementLoads:
+    """The element loads of :meth:`MovingLoads.constant_forces` (the first axle at the first
+    bearing at t = 0, times ``k time_step``), built for the pairs on the span only: each axle's
+    steps on the span found from its offset, never the (steps x axles) arrays of the whole
+    train. The same pairs, in the same order, and the same numbers as
+    ``ElementLoads.of(model, MovingLoads.constant_forces(...), scheme)``.
+
+    Parameters
+    ----------
+    model : BeamModel
+    number_of_times : int
+        Time points 0, h, ..., (n_t - 1) h [-].
+    time_step : float
+        h [s].
+    speed : float
+        [m/s].
+    axle_offsets, axle_loads : numpy.ndarray
+        (n_axles,) each axle's distance behind the first [m] and its downward force [N].
+    eccentricity : float
+        Of the track from the deck axis, + left [m].
+    scheme : {"consistent", "node"}
+    """
+    choice("scheme", scheme, LOAD_SCHEMES)
+    offsets = np.asarray(axle_offsets, dtype=float)
+    forces = np.asarray(axle_loads, dtype=float)
+    span_length = float(model.node_positions[-1])
+    times = np.arange(number_of_times) * time_step
+    steps, loads = [], []
+    for axle, offset in enumerate(offsets):
+        # x = V t - d on the span: t from d / V to (L + d) / V, a step either side for
+        # round-off, then the exact test of the dense path
+        first = max(int(np.floor(offset / (speed * time_step))) - 1, 0)
+        last = min(int(np.ceil((span_length + offset) / (speed * time_step))) + 1, times.size - 1)
+        if last < first:
+            continue
+        candidates = np.arange(first, last + 1)
+        x = 0.0 + speed * times[candidates] - offset
+        keep = candidates[(x >= 0.0) & (x <= span_length)]
+        steps.append(keep)
+        loads.append(np.full(keep.size, axle))
+    step_index = np.concatenate(steps) if steps else np.empty(0, dtype=int)
+    load_index = np.concatenate(loads) if loads else np.empty(0, dtype=int)
+    order = np.lexsort((load_index, step_index))  # by step, then load: np.nonzero's order
+    step_index, load_index = step_index[order], load_index[order]
+    x = 0.0 + speed * times[step_index] - offsets[load_index]
+    condensed = np.zeros((step_index.size, NUMBER_OF_LOAD_COMPONENTS))
+    condensed[:, _BOUNCE] = -forces[load_index]
+    axis = _to_axis(condensed, np.full(step_index.size, float(eccentricity)), 0.0)
+    elements, values = _pair_vectors(model, x, axis, scheme)
+    return ElementLoads(
+        model, scheme, step_index, load_index, elements, values, (times.size, offsets.size)
+    )
+
+
+def _pair_vectors(
+    model: BeamModel, x: np.ndarray, axis: np.ndarray, scheme: LoadScheme
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each on-span pair's element (0-based) and its 12 element load values, from its position
+    ``x`` [m] and its loads on the axis ``axis`` (n_pairs, 6) [N, N m]."""
+    positions = np.asarray(model.node_positions, dtype=float)
+    number_of_elements = positions.size - 1
     element_on = np.clip(np.searchsorted(positions, x, side="right") - 1, 0, number_of_elements - 1)
     lengths = np.diff(positions)[element_on]
     xi_on = np.clip((x - positions[element_on]) / lengths, 0.0, 1.0)
-    axis = _axis_loads_at(moving, where)
     vectors_on = np.zeros((x.size, _ELEMENT_DOFS))
     if scheme == "node":
         # the node the load is over: the nearest node; a load exactly half-way between two
@@ -368,7 +441,7 @@ def on_span_vectors(
         vectors_on[:, a + _RY] = -shape[1] * fz + slope[1] * my
         vectors_on[:, b + _UZ] = shape[2] * fz - slope[2] * my
         vectors_on[:, b + _RY] = -shape[3] * fz + slope[3] * my
-    return where, element_on, vectors_on
+    return element_on, vectors_on
 
 
 def _axis_loads_at(moving: MovingLoads, where: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
@@ -465,11 +538,26 @@ class ElementLoads:
         nodal.sum_duplicates()  # one entry per (step, DOF), in order: a row is set, not summed
         return nodal
 
+    @functools.cached_property
+    def _by_step(self) -> Any:
+        """The nodal loads as CSR built straight from the pairs (sorted by step, as every
+        constructor leaves them): 12 entries a pair, repeated DOFs kept (a product sums them),
+        no conversion or sorting."""
+        from scipy.sparse import csr_matrix
+
+        if self.steps.size > 1 and np.any(np.diff(self.steps) < 0):
+            return self.nodal
+        counts = np.bincount(self.steps, minlength=self.number_of_times) * _ELEMENT_DOFS
+        pointers = np.concatenate([[0], np.cumsum(counts)])
+        dofs = self.model.element_dofs(self.elements).ravel()
+        shape = (self.number_of_times, self.model.number_of_dofs)
+        return csr_matrix((self.values.ravel(), dofs, pointers), shape=shape)
+
     def products(self, matrix: np.ndarray) -> np.ndarray:
         """``matrix @ f(t)`` at every step, f(t) the global nodal loads, (n_t, n_rows): the sparse
         nodal loads times the matrix, O(loads on the span x 12 x rows), never a dense
         (n_t, n_dofs) array."""
-        return np.asarray(self.nodal @ np.asarray(matrix).T)
+        return np.asarray(self._by_step @ np.asarray(matrix).T)
 
 
 def nodal_loads(
