@@ -121,6 +121,12 @@ def _run(args: argparse.Namespace) -> int:
     return EXIT_DONE
 
 
+CHECK_STORE = "trains"
+"""The subfolder of a check's output holding each finished train's sweep (the study store): a
+check interrupted resumes with the trains it finished, and a rerun with the same inputs reads
+them."""
+
+
 def _check(args: argparse.Namespace) -> int:
     from .axle_trains import hslm_a, load_axle_train
     from .bridge import load_bridge
@@ -159,12 +165,16 @@ def _check(args: argparse.Namespace) -> int:
         damping_ratio=args.damping,
         processes=args.processes,
         progress=logger.info,
+        store=output / CHECK_STORE,
     )
     summary = check.summary()
     with atomic_folder(output) as folder:
         plot_bridge_check(check, folder / "check.png")
         write_json(folder / "check.json", summary)
         (folder / "check.md").write_text(check_report(summary), encoding="utf-8")
+        # last: the trains' store goes with the new folder (a rerun reads it)
+        if (output / CHECK_STORE).is_dir():
+            os.replace(output / CHECK_STORE, folder / CHECK_STORE)
     acceleration = summary["deck_acceleration"]
     print(f"dynamic analysis: {summary['dynamic_analysis_reason']}")
     print(

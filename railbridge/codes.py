@@ -47,6 +47,7 @@ __all__ = [
     "en1991_damping",
     "en1991_determinant_length",
     "en1991_dynamic_analysis_required",
+    "en1991_dynamic_irregularity_allowance",
     "en1991_frequency_limits",
     "en1991_phi2",
     "en1991_phi3",
@@ -442,6 +443,29 @@ def en1991_annex_c_phi2(speed: float, determinant_length: float, first_frequency
     """
     velocity, length, frequency = _annex_c_arguments(speed, determinant_length, first_frequency)
     return 0.5 * _irregularity_increment(velocity, length, frequency)
+
+
+def en1991_dynamic_irregularity_allowance(
+    determinant_length: float, first_frequency: float
+) -> float:
+    """EN 1991-2, 6.4.6.5(3), eq. (6.14): the allowance phi''/2 for the track's irregularities
+    added to 1 + phi'_dyn of a dynamic analysis, (1 + phi'_dyn + phi''/2) times the HSLM or real
+    train's static effect, on a carefully maintained track.
+
+    phi'' of Annex C, eq. (C.3), with alpha = 1: the analysis' speeds are all above 22 m/s (from
+    40 m/s), where alpha = min(v / 22, 1) is 1, so phi'' does not depend on the speed (unlike
+    phi' of Annex C, which holds up to 200 km/h only).
+
+    Parameters
+    ----------
+    determinant_length : float
+        L_Phi [m].
+    first_frequency : float
+        n_0 [Hz].
+    """
+    length = number("determinant_length", determinant_length, "m", "positive")
+    frequency = number("first_frequency", first_frequency, "Hz", "positive")
+    return 0.5 * _irregularity_increment(EN1991_ALPHA_REFERENCE_SPEED, length, frequency)
 
 
 def en1991_phi_dynamic(dynamic_max: float | np.ndarray, static_max: float | np.ndarray) -> float:

@@ -19,9 +19,11 @@ damping). The self weight is left out (the check is on the traffic's dynamic par
 
 from __future__ import annotations
 
+import hashlib
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -45,11 +47,20 @@ from .codes import (
     en1991_damping,
     en1991_determinant_length,
     en1991_dynamic_analysis_required,
+    en1991_dynamic_irregularity_allowance,
     en1991_phi2,
     en1991_phi3,
     en1991_speed_range,
 )
 from .study.executors import LocalPool
+from .study.store import (
+    RECORD_FORMAT,
+    ScenarioStore,
+    canonical_json,
+    exudyn_version,
+    plain_inputs,
+)
+from .version import __version__
 
 __all__ = ["BridgeCheck", "TrainSweep", "check_bridge", "check_damping", "train_sweep"]
 
@@ -133,8 +144,11 @@ class BridgeCheck:
     required : tuple of (bool, str)
         Figure 6.9's answer and reason.
     phi2, phi3 : float
-        The dynamic factors of 6.4.5.2 at the span [-].
+        The dynamic factors of 6.4.5.2 at the determinant length [-].
     sweeps : tuple of TrainSweep
+    irregularity_allowance : float
+        phi''/2 of 6.4.6.5(3) (Annex C with alpha = 1) [-]: the design enhancement of each train
+        is 1 + phi'_dyn + phi''/2.
     """
 
     bridge: str
@@ -147,6 +161,7 @@ class BridgeCheck:
     phi2: float
     phi3: float
     sweeps: tuple[TrainSweep, ...] = field(default_factory=tuple)
+    irregularity_allowance: float = 0.0
 
     def governing(self, quantity: str = "acceleration") -> tuple[str, float, float]:
         """(train, speed [m/s], value) of the largest ``quantity`` ("acceleration" or
@@ -183,6 +198,8 @@ class BridgeCheck:
             "midspan_deflection": {"max_m": d_value, "train": d_train, "speed_kmh": d_speed * 3.6},
             "phi2": self.phi2,
             "phi3": self.phi3,
+            "irregularity_allowance": self.irregularity_allowance,
+            "design_enhancement_clause": "EN 1991-2 6.4.6.5(3), eq. (6.14)",
             "trains": {
                 s.train: {
                     "max_acceleration_m_s2": float(np.max(s.acceleration)),
@@ -193,6 +210,7 @@ class BridgeCheck:
                     * 3.6,
                     "static_displacement_m": s.static_displacement,
                     "phi_dynamic": s.phi_dynamic,
+                    "design_enhancement": 1.0 + s.phi_dynamic + self.irregularity_allowance,
                     "exceeds_phi2": 1.0 + s.phi_dynamic > self.phi2,
                     "resonant_speeds_kmh": [float(v) * 3.6 for v in s.resonant_speeds],
                 }
@@ -267,35 +285,103 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
     )
 
 
+SWEEP_FIELDS = (
+    "speeds",
+    "acceleration",
+    "midspan_acceleration",
+    "displacement",
+    "resonant_speeds",
+    "span_displacements",
+    "span_static",
+)
+"""The array fields of a :class:`TrainSweep` as a store record holds them (lists)."""
+
+
+def sweep_key(bridge: Bridge, task: tuple[Any, ...]) -> str:
+    """The SHA-256 key of one train's sweep in the study store: everything that enters it (the
+    bridge's parameters without its description, the train's axles, the speeds, damping,
+    counting frequency, eccentricity, the spans' middles, the check's stepping) and the package
+    versions."""
+    _, train, speeds, damping, counting, eccentricity, resonant, middles = task
+    document = {
+        "kind": "EN 1991-2 train sweep",
+        "format": RECORD_FORMAT,
+        "railbridge": __version__,
+        "exudyn": exudyn_version(),
+        "bridge": plain_inputs(bridge),
+        "train": {
+            "name": train.name,
+            "positions": np.asarray(train.positions).tolist(),
+            "loads": np.asarray(train.loads).tolist(),
+        },
+        "speeds": np.asarray(speeds).tolist(),
+        "damping": [float(value) for value in damping],
+        "counting": float(counting),
+        "eccentricity": float(eccentricity),
+        "resonant": np.asarray(resonant).tolist(),
+        "middles": [float(x) for x in middles],
+        "stepping": [STEPS_PER_PERIOD, TIME_AFTER, list(FAMILIES or ())],
+    }
+    return hashlib.sha256(canonical_json(document).encode("utf-8")).hexdigest()
+
+
+def _record(key: str, sweep: TrainSweep) -> dict[str, Any]:
+    outputs: dict[str, Any] = {
+        name: np.asarray(getattr(sweep, name)).tolist() for name in SWEEP_FIELDS
+    }
+    outputs["static_displacement"] = sweep.static_displacement
+    return {"key": key, "status": "done", "train": sweep.train, "outputs": outputs}
+
+
+def _from_record(record: dict[str, Any]) -> TrainSweep:
+    outputs = record["outputs"]
+    arrays = {name: np.asarray(outputs[name], dtype=float) for name in SWEEP_FIELDS}
+    return TrainSweep(
+        train=record["train"], static_displacement=float(outputs["static_displacement"]), **arrays
+    )
+
+
 def _sweeps(
-    tasks: list[tuple[Any, ...]], processes: int, progress: Callable[[str], None] | None
+    bridge: Bridge,
+    tasks: list[tuple[Any, ...]],
+    processes: int,
+    progress: Callable[[str], None] | None,
+    store: ScenarioStore | None,
 ) -> list[TrainSweep]:
-    """Each task's train sweep, in the tasks' order: here, or on the study's local pool (spawned
-    workers with one BLAS thread each: forked ones with the default two ran each train at half
-    speed on this 2-core machine, slower than one process)."""
+    """Each task's train sweep, in the tasks' order: from the store where it holds it, else here
+    or on the study's local pool (spawned workers with one BLAS thread each: forked ones with the
+    default two ran each train at half speed on this 2-core machine, slower than one process),
+    each stored as it finishes (an interrupted check resumes with the trains it finished)."""
+    keys = [sweep_key(bridge, task) for task in tasks] if store is not None else []
+    done: dict[int, TrainSweep] = {}
 
-    def report(sweep: TrainSweep) -> None:
+    def finished(index: int, sweep: TrainSweep, cached: bool = False) -> None:
+        done[index] = sweep
+        if store is not None and not cached:
+            store.put(_record(keys[index], sweep))
         if progress:
-            progress(f"{sweep.train}: {sweep.speeds.size} speeds")
+            note = " (stored before)" if cached else ""
+            progress(f"{sweep.train}: {sweep.speeds.size} speeds{note}")
 
-    if processes <= 1:
-        out = []
-        for task in tasks:
-            out.append(train_sweep(task))
-            report(out[-1])
-        return out
-    pool = LocalPool(processes)
-    try:
-        handles = [pool.submit(train_sweep, task, str(index)) for index, task in enumerate(tasks)]
-        done = {}
-        for handle, result, error in pool.completed(handles):
-            if error is not None:
-                raise error
-            done[handle] = result
-            report(result)
-        return [done[handle] for handle in handles]
-    finally:
-        pool.close(wait=False)
+    for index in range(len(tasks) if store is not None else 0):
+        record = store.get(keys[index])
+        if record is not None:
+            finished(index, _from_record(record), cached=True)
+    todo = [index for index in range(len(tasks)) if index not in done]
+    if processes <= 1 or len(todo) <= 1:
+        for index in todo:
+            finished(index, train_sweep(tasks[index]))
+    else:
+        pool = LocalPool(min(processes, len(todo)))
+        try:
+            handles = {pool.submit(train_sweep, tasks[i], str(i)): i for i in todo}
+            for handle, result, error in pool.completed(list(handles)):
+                if error is not None:
+                    raise error
+                finished(handles[handle], result)
+        finally:
+            pool.close(wait=False)
+    return [done[index] for index in range(len(tasks))]
 
 
 def check_bridge(
@@ -309,6 +395,7 @@ def check_bridge(
     damping_ratio: float | None = None,
     processes: int = 1,
     progress: Callable[[str], None] | None = None,
+    store: ScenarioStore | str | Path | None = None,
 ) -> BridgeCheck:
     """Every train (the ten HSLM-A by default) over the speed range of EN 1991-2 6.4.6.2.
 
@@ -330,6 +417,10 @@ def check_bridge(
         Trains in parallel [-].
     progress : callable, optional
         Receives a line per train.
+    store : ScenarioStore or path, optional
+        The study store of the trains' sweeps (a folder): a train already there (same bridge,
+        train, speeds, damping and versions) is read, not computed; each finished train is
+        stored, so an interrupted check resumes.
     """
     choice("bridge_type", bridge_type, BRIDGE_TYPES)
     choice("track", track, TRACK_FORMS)
@@ -369,7 +460,9 @@ def check_bridge(
                 middles,
             )
         )
-    sweeps = _sweeps(tasks, processes, progress)
+    if store is not None and not isinstance(store, ScenarioStore):
+        store = ScenarioStore(store)
+    sweeps = _sweeps(bridge, tasks, processes, progress, store)
     determinant = en1991_determinant_length(geometry.span_lengths)  # Table 6.2, 5.1 and 5.2
     return BridgeCheck(
         bridge=bridge.meta.name,
@@ -383,5 +476,6 @@ def check_bridge(
         ),
         phi2=en1991_phi2(determinant),
         phi3=en1991_phi3(determinant),
+        irregularity_allowance=en1991_dynamic_irregularity_allowance(determinant, first),
         sweeps=tuple(sweeps),
     )

@@ -298,3 +298,23 @@ def test_a_check_that_cannot_apply_says_so():
     )
     assert not carbody.applies and carbody.passed is None and carbody.value is None
     assert carbody.note == "not applicable: no body of vehicle 'wagon' has the role 'carbody'"
+
+
+def test_en1991_dynamic_irregularity_allowance_is_annex_c_at_alpha_one():
+    # eq. (C.3) written out here: phi'' = (1 / 100) [56 exp(-(L/10)^2) + 50 (L n0 / 80 - 1)
+    # exp(-(L/20)^2)] with alpha = 1; at 36 m and 3.32 Hz, and where it is clipped at 0
+    from railbridge.codes import en1991_dynamic_irregularity_allowance
+
+    for length, frequency in ((36.0, 3.3193), (10.0, 12.0), (20.0, 2.0)):
+        phi = 0.01 * (
+            56.0 * math.exp(-((length / 10.0) ** 2))
+            + 50.0 * (length * frequency / 80.0 - 1.0) * math.exp(-((length / 20.0) ** 2))
+        )
+        expected = max(phi, 0.0) / 2.0
+        assert en1991_dynamic_irregularity_allowance(length, frequency) == pytest.approx(
+            expected, rel=ROUND_OFF, abs=1e-15
+        )
+    # the same as Annex C's allowance at a speed above 22 m/s (alpha = 1)
+    assert en1991_dynamic_irregularity_allowance(SPAN, 3.307) == pytest.approx(
+        en1991_annex_c_phi2(50.0, SPAN, 3.307), rel=ROUND_OFF
+    )

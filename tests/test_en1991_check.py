@@ -148,3 +148,38 @@ def test_the_vertical_modes_alone_give_the_vertical_response_of_all(paper_deck, 
     every = train_sweep(task)
     for name in ("acceleration", "midspan_acceleration", "displacement"):
         np.testing.assert_allclose(getattr(vertical, name), getattr(every, name), rtol=1e-9)
+
+
+def test_the_check_resumes_from_its_store(tmp_path):
+    # a check that stored one train, asked again for two, reads the first and computes the
+    # second; both equal a check without a store (the record holds the numbers exactly)
+    bridge = load_bridge("box-girder-36m")
+    options = {"speed_step": 25 / 3.6}
+    store = tmp_path / "trains"
+    check_bridge(bridge, 300 / 3.6, trains=[hslm_a(3)], store=store, **options)
+    assert len(list(store.glob("*.json"))) == 1
+    lines: list[str] = []
+    resumed = check_bridge(
+        bridge,
+        300 / 3.6,
+        trains=[hslm_a(3), hslm_a(6)],
+        store=store,
+        progress=lines.append,
+        **options,
+    )
+    assert lines[0].endswith("(stored before)") and "stored before" not in lines[1]
+    fresh = check_bridge(bridge, 300 / 3.6, trains=[hslm_a(3), hslm_a(6)], **options)
+    for a, b in zip(resumed.sweeps, fresh.sweeps, strict=True):
+        for name in ("speeds", "acceleration", "displacement", "span_displacements"):
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+        assert a.static_displacement == b.static_displacement
+    assert resumed.summary() == fresh.summary()
+    # a damaged record is computed again
+    record = next(p for p in store.glob("*.json") if '"HSLM-A3"' in p.read_text())
+    record.write_text(record.read_text()[:-20])
+    lines.clear()
+    again = check_bridge(
+        bridge, 300 / 3.6, trains=[hslm_a(3)], store=store, progress=lines.append, **options
+    )
+    assert "stored before" not in lines[0]
+    np.testing.assert_array_equal(again.sweeps[0].acceleration, fresh.sweeps[0].acceleration)

@@ -356,8 +356,8 @@ def check_report(summary: dict[str, Any]) -> str:
         f"against Phi2 = {summary['phi2']:.3f} and Phi3 = {summary['phi3']:.3f} (6.4.5.2):",
         "",
         "| train | max acceleration [m/s^2] | at [km/h] | max deflection [mm] | at [km/h] | "
-        "static [mm] | 1 + phi'dyn | > Phi2 |",
-        "|---|---:|---:|---:|---:|---:|---:|---|",
+        "static [mm] | 1 + phi'dyn | > Phi2 | 1 + phi'dyn + phi''/2 |",
+        "|---|---:|---:|---:|---:|---:|---:|---|---:|",
     ]
     for name, row in summary["trains"].items():
         lines.append(
@@ -365,7 +365,14 @@ def check_report(summary: dict[str, Any]) -> str:
             f"{row['speed_at_max_acceleration_kmh']:.1f} | {1e3 * row['max_displacement_m']:.2f} | "
             f"{row['speed_at_max_displacement_kmh']:.1f} | "
             f"{1e3 * row['static_displacement_m']:.2f} | {1 + row['phi_dynamic']:.3f} | "
-            f"{'yes' if row['exceeds_phi2'] else 'no'} |"
+            f"{'yes' if row['exceeds_phi2'] else 'no'} | {row['design_enhancement']:.3f} |"
         )
+    lines += [
+        "",
+        f"phi''/2 = {summary['irregularity_allowance']:.4f}: the track irregularities' allowance "
+        f"of {summary['design_enhancement_clause']} (Annex C, alpha = 1 above 22 m/s); the "
+        "design effect is the larger of (1 + phi'dyn + phi''/2) times the train's static effect "
+        "and Phi times Load Model 71's.",
+    ]
     lines += ["", "![acceleration and deflection against speed](check.png)", ""]
     return "\n".join(lines)

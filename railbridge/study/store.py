@@ -40,6 +40,8 @@ __all__ = [
     "MemoryStore",
     "ScenarioStore",
     "canonical_json",
+    "exudyn_version",
+    "plain_inputs",
     "scenario_inputs",
     "scenario_key",
 ]
@@ -57,7 +59,7 @@ SCENARIO_FIELDS = ("conditions", "vehicle_run", "passage", "bridge", "train", "i
 """The fields of a :class:`Scenario` that enter its computation."""
 
 
-def _exudyn_version() -> str | None:
+def exudyn_version() -> str | None:
     """Exudyn's installed version, read without importing it."""
     try:
         return metadata.version("exudyn")
@@ -92,6 +94,11 @@ def _plain(value: Any) -> Any:
     raise ParameterError(f"cannot describe {type(value).__name__} {value!r} as a scenario input")
 
 
+def plain_inputs(value: Any) -> Any:
+    """Plain JSON data of a parameter object without its ``meta`` tables (what enters a key)."""
+    return _plain(value)
+
+
 def scenario_inputs(scenario: Scenario) -> dict[str, Any]:
     """Everything that enters a scenario's computation, as plain data (see the module)."""
     if not isinstance(scenario, Scenario):
@@ -109,7 +116,7 @@ def scenario_key(scenario: Scenario) -> str:
     document = {
         "format": RECORD_FORMAT,
         "railbridge": __version__,
-        "exudyn": _exudyn_version(),
+        "exudyn": exudyn_version(),
         "inputs": scenario_inputs(scenario),
     }
     return hashlib.sha256(canonical_json(document).encode("utf-8")).hexdigest()
