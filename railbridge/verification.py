@@ -84,7 +84,8 @@ class Check:
     measure : str
         How ``error`` is taken: ``"relative"`` |measured - expected| / |expected|,
         ``"of peak"`` the largest difference over a history relative to the reference's peak,
-        ``"order"`` |observed order - expected order|.
+        ``"order"`` |observed order - expected order|, ``"of range"`` the largest difference over
+        histories relative to their dynamic range.
     known : str
         For a difference found, explained and kept (the tests mark it an expected failure): why.
         Such a check still fails its tolerance; the manual says so, with the reason.
@@ -900,6 +901,297 @@ def _multi_span_checks() -> tuple[list[Check], dict]:
     return checks, {}
 
 
+INTERACTION_BEAM = (25.0, 2.87e9, 2.9, 2303.0)
+"""Yang and Yau's (1997) beam: L [m], E [N/m^2], I [m^4], m [kg/m]."""
+INTERACTION_VEHICLE = (5750.0, 1595e3)
+"""Their sprung mass: M [kg], k [N/m]; at 100 km/h, ten modes."""
+INTERACTION_TOLERANCE = 0.005
+"""The issue's 0.5 % (measured 6e-7 on the deflection, 2.5e-6 on the acceleration)."""
+
+
+def _modal_shapes(beam, x, modes, derivative=0):
+    j = np.arange(1, modes + 1) * math.pi / beam.span_length
+    if derivative == 0:
+        return np.sin(j * x)
+    if derivative == 1:
+        return j * np.cos(j * x)
+    return -(j**2) * np.sin(j * x)
+
+
+def sprung_mass_ode(beam, vehicle, speed, modes, samples=20001):
+    """The sprung mass crossing a simply supported beam as first-order ODEs on the beam's
+    closed-form modes, integrated by ``scipy.integrate.solve_ivp`` (DOP853, rtol 1e-10),
+    independently of Exudyn: F = M g + k (z_w - z_m) + c (z_w' - z_m'), z_w = phi(V t) . q,
+    -F phi_j(V t) on mode j. Returns (mid-span deflection, vehicle acceleration) on
+    ``samples`` times from 0 to L / V."""
+    from scipy.integrate import solve_ivp
+
+    omega = beam.angular_frequencies(modes)
+    modal_mass = beam.mass_per_length * beam.span_length / 2
+    weight = vehicle.mass * STANDARD_GRAVITY
+    k, c = vehicle.stiffness, vehicle.damping
+
+    def rates(t, y):
+        q, dq, z, dz = y[:modes], y[modes : 2 * modes], y[-2], y[-1]
+        x = speed * t
+        phi, slope = _modal_shapes(beam, x, modes), _modal_shapes(beam, x, modes, 1)
+        zw, dzw = phi @ q, phi @ dq + speed * slope @ q
+        force = weight + k * (zw - z) + c * (dzw - dz)
+        ddq = (
+            -modal_mass * omega**2 * q
+            - 2 * beam.damping_ratio * omega * modal_mass * dq
+            - force * phi
+        ) / modal_mass
+        return np.concatenate([dq, ddq, [dz, (force - weight) / vehicle.mass]])
+
+    end = beam.span_length / speed
+    solution = solve_ivp(
+        rates,
+        (0.0, end),
+        np.zeros(2 * modes + 2),
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-13,
+        dense_output=True,
+        max_step=end / 2000,
+    )
+    t = np.linspace(0.0, end, samples)
+    y = solution.sol(t)
+    deflection = _modal_shapes(beam, beam.span_length / 2, modes) @ y[:modes]
+    acceleration = np.array([rates(ti, yi)[-1] for ti, yi in zip(t, y.T, strict=True)])
+    return deflection, acceleration
+
+
+def moving_mass_ode(beam, mass, speed, modes, samples=20001):
+    """A mass riding on the beam (the stiff-suspension limit): (m_b I + M phi phi^T) q'' =
+    -K q - phi (M g + M (2 V phi' . q' + V^2 phi'' . q)), by ``solve_ivp``; the mid-span
+    deflection on ``samples`` times from 0 to L / V."""
+    from scipy.integrate import solve_ivp
+
+    omega = beam.angular_frequencies(modes)
+    modal_mass = beam.mass_per_length * beam.span_length / 2
+    weight = mass * STANDARD_GRAVITY
+
+    def rates(t, y):
+        q, dq = y[:modes], y[modes:]
+        x = speed * t
+        phi = _modal_shapes(beam, x, modes)
+        slope, curve = _modal_shapes(beam, x, modes, 1), _modal_shapes(beam, x, modes, 2)
+        matrix = modal_mass * np.eye(modes) + mass * np.outer(phi, phi)
+        right = -modal_mass * omega**2 * q - phi * (
+            weight + mass * (2 * speed * slope @ dq + speed**2 * curve @ q)
+        )
+        return np.concatenate([dq, np.linalg.solve(matrix, right)])
+
+    end = beam.span_length / speed
+    solution = solve_ivp(
+        rates,
+        (0.0, end),
+        np.zeros(2 * modes),
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-13,
+        dense_output=True,
+        max_step=end / 2000,
+    )
+    t = np.linspace(0.0, end, samples)
+    return _modal_shapes(beam, beam.span_length / 2, modes) @ solution.sol(t)[:modes]
+
+
+def coupled_vehicle_ode(beam, vehicle, speed, modes, samples=4001, offsets=(0.0,)):
+    """Any vehicle's linear model (:func:`railbridge.vehicles.linear.linear_vehicle`, numpy, no
+    Exudyn) coupled to a simply supported beam's closed-form modes, integrated by ``solve_ivp``
+    (DOP853, rtol 1e-9): the wheels' vertical inputs z_i = phi(x_i(t)) . q (their lateral ones
+    zero), each car M q'' + C q' + K q = C_w w' + K_w w about its static equilibrium, the beam
+    loaded by each wheel's contact force Q_0i + f_i (its static load and the dynamic part of
+    the linear model) through -phi(x_i). Cars at ``offsets`` behind the first (a train). The
+    front wheel enters at t = 0. Returns (time, mid-span deflection, the first car's carbody
+    vertical acceleration, the contact forces (n_t, wheels of every car))."""
+    from scipy.integrate import solve_ivp
+
+    from .vehicles.assembly import static_wheel_loads
+    from .vehicles.linear import linear_vehicle
+
+    linear = linear_vehicle(vehicle)
+    wheels = vehicle.wheels()
+    cars = len(offsets)
+    local = np.array([w.position[0] - offset for offset in offsets for w in wheels])
+    shift = (local - local.max()).reshape(cars, len(wheels))
+    static = static_wheel_loads(vehicle, gravity=STANDARD_GRAVITY)
+    loads = np.array([static[w.name] for w in wheels])
+    vertical = np.array([linear.inputs.index((w.name, "z")) for w in wheels])
+    one = len(linear.dofs)
+    n = one * cars
+    omega = beam.angular_frequencies(modes)
+    modal_mass = beam.mass_per_length * beam.span_length / 2
+    mass_inverse = np.linalg.inv(linear.mass)
+    d_q, k_q, d_w, k_w = linear.contact_matrices
+    carbody = linear.dofs.index(("carbody", "z"))
+    inputs = len(linear.inputs)
+
+    def shapes(x, derivative=0):
+        j = np.arange(1, modes + 1) * math.pi / beam.span_length
+        on = ((x >= 0.0) & (x <= beam.span_length))[:, None]
+        value = np.sin(np.outer(x, j)) if derivative == 0 else j * np.cos(np.outer(x, j))
+        return np.where(on, value, 0.0)
+
+    def parts(t, y):
+        # every car at once: q (cars, dofs), the wheel inputs w (cars, inputs)
+        q = y[:n].reshape(cars, one)
+        dq = y[n : 2 * n].reshape(cars, one)
+        b, db = y[2 * n : 2 * n + modes], y[2 * n + modes :]
+        x = speed * t + shift
+        phi = shapes(x.ravel()).reshape(cars, len(wheels), modes)
+        slope = shapes(x.ravel(), 1).reshape(cars, len(wheels), modes)
+        w, dw = np.zeros((cars, inputs)), np.zeros((cars, inputs))
+        w[:, vertical] = phi @ b
+        dw[:, vertical] = phi @ db + speed * slope @ b
+        force = (
+            -dq @ linear.damping.T
+            - q @ linear.stiffness.T
+            + dw @ linear.input_damping.T
+            + w @ linear.input_stiffness.T
+        )
+        contact = (-(dq @ d_q.T + q @ k_q.T) + (dw @ d_w.T + w @ k_w.T))[:, vertical] + loads
+        ddb = (-modal_mass * omega**2 * b - np.einsum("cw,cwm->m", contact, phi)) / modal_mass
+        return (force @ mass_inverse.T).ravel(), ddb, contact.ravel()
+
+    def rates(t, y):
+        ddq, ddb, _ = parts(t, y)
+        return np.concatenate([y[n : 2 * n], ddq, y[2 * n + modes :], ddb])
+
+    end = (beam.span_length - shift.min()) / speed
+    solution = solve_ivp(
+        rates,
+        (0.0, end),
+        np.zeros(2 * n + 2 * modes),
+        method="DOP853",
+        rtol=1e-9,
+        atol=1e-12,
+        dense_output=True,
+        max_step=end / 4000,
+    )
+    t = np.linspace(0.0, end, samples)
+    y = solution.sol(t)
+    middle = np.sin(np.arange(1, modes + 1) * math.pi / 2)
+    deflection = middle @ y[2 * n : 2 * n + modes]
+    evaluated = [parts(ti, yi) for ti, yi in zip(t, y.T, strict=True)]
+    acceleration = np.array([e[0][carbody] for e in evaluated])
+    contact = np.array([e[2] for e in evaluated])
+    return t, deflection, acceleration, contact
+
+
+COUPLED_CONTACT_TOLERANCE = 0.025
+"""The coupled car's contact forces against the independent solution, of their dynamic range
+(tests/test_interaction.py: measured 1.9 %, at the wheels' entry and exit)."""
+
+
+def _coupled_car_checks() -> list[Check]:
+    from .interaction import SimplySupportedBeam, beam_deck, coupled_crossing
+    from .vehicles.registry import load_vehicle
+
+    bridge, model = _paper_bridge()
+    car = load_vehicle("xia-passenger-car")
+    section = bridge.section
+    beam = SimplySupportedBeam(
+        bridge.geometry.span_length,
+        bridge.material.elastic_modulus,
+        section.vertical_bending_inertia,
+        section.mass_per_length,
+    )
+    time, deflection, acceleration, contact = coupled_vehicle_ode(beam, car, 20.0, 6)
+    deck = beam_deck(model, cutoff_frequency=130.0, families=("vertical bending",))
+    result = coupled_crossing(deck, car, 20.0)
+    forces = np.array([result.contact_forces[w.name] for w in car.wheels()])
+    ours = np.array([np.interp(time, result.time, row) for row in forces]).T
+    dynamic = float(np.max(np.abs(contact - contact[0])))
+    index = np.unravel_index(int(np.argmax(np.abs(ours - contact))), ours.shape)
+    return [
+        _relative(
+            "the paper's car, coupled, 20 m/s: peak mid-span deflection (FE modes, Exudyn, vs "
+            "the linear car on closed-form modes, solve_ivp)",
+            float(np.max(-result.deflection(bridge.geometry.span_length / 2))),
+            float(np.max(-deflection)),
+            "m",
+            INTERACTION_TOLERANCE,
+        ),
+        _relative(
+            "the paper's car, coupled, 20 m/s: peak carbody vertical acceleration",
+            float(np.max(np.abs(result.body_accelerations["carbody"]))),
+            float(np.max(np.abs(acceleration))),
+            "m/s^2",
+            INTERACTION_TOLERANCE,
+        ),
+        Check(
+            "the paper's car, coupled, 20 m/s: contact forces, of their dynamic range",
+            float(ours[index]),
+            float(contact[index]),
+            "N",
+            float(np.max(np.abs(ours - contact)) / dynamic),
+            COUPLED_CONTACT_TOLERANCE,
+            "of range",
+        ),
+    ]
+
+
+def _interaction_checks() -> tuple[list[Check], dict]:
+    from .interaction import SimplySupportedBeam, SprungMass, sprung_mass_crossing
+
+    beam = SimplySupportedBeam(*INTERACTION_BEAM)
+    vehicle = SprungMass(*INTERACTION_VEHICLE)
+    speed, modes = 100 / 3.6, 10
+    result = sprung_mass_crossing(beam, vehicle, speed, modes=modes)
+    summary = result.summary()
+    deflection, acceleration = sprung_mass_ode(beam, vehicle, speed, modes)
+    soft = SprungMass(vehicle.mass, vehicle.mass * (2 * math.pi * 0.05) ** 2)
+    soft_summary = sprung_mass_crossing(beam, soft, speed, modes=modes).summary()
+    stiff = sprung_mass_crossing(beam, SprungMass(vehicle.mass, 1e11), speed, modes=modes)
+    moving_mass = moving_mass_ode(beam, vehicle.mass, speed, modes)
+    checks = [
+        _relative(
+            "sprung mass, 100 km/h: peak mid-span deflection (coupled Exudyn vs solve_ivp)",
+            summary["peak_midspan_deflection_m"],
+            float(np.max(-deflection)),
+            "m",
+            INTERACTION_TOLERANCE,
+        ),
+        _relative(
+            "sprung mass, 100 km/h: peak vehicle acceleration (coupled Exudyn vs solve_ivp)",
+            summary["peak_vehicle_acceleration_m_s2"],
+            float(np.max(np.abs(acceleration))),
+            "m/s^2",
+            INTERACTION_TOLERANCE,
+        ),
+        _relative(
+            "a 0.05 Hz suspension: peak deflection against the moving force (Fryba)",
+            soft_summary["peak_midspan_deflection_m"],
+            soft_summary["moving_force_peak_midspan_deflection_m"],
+            "m",
+            INTERACTION_TOLERANCE,
+        ),
+        _relative(
+            "a 1e11 N/m suspension: peak deflection against the moving mass (solve_ivp)",
+            stiff.summary()["peak_midspan_deflection_m"],
+            float(np.max(-moving_mass)),
+            "m",
+            INTERACTION_TOLERANCE,
+        ),
+    ]
+    checks += _coupled_car_checks()
+    curves = {
+        "railbridge coupled (Exudyn)": (result.position, 1e3 * result.midspan_deflection),
+        "solve_ivp": (
+            np.linspace(0.0, beam.span_length, deflection.size),
+            1e3 * deflection,
+        ),
+        "railbridge moving force (uncoupled)": (
+            result.position,
+            1e3 * result.moving_force_midspan_deflection,
+        ),
+    }
+    return checks, curves
+
+
 def en1991_checks() -> tuple[list[Check], dict]:
     """The EN 1991-2 check's passage on the paper's deck (its FE beam's modes to 700 Hz, the
     static correction, the modes to the counting frequency for the acceleration) against the
@@ -1117,6 +1409,19 @@ SECTIONS: tuple[Section, ...] = (
         "deflection against Timoshenko and Gere's point-load formula.",
         en1991_checks,
         "issue 12: 0.5 %",
+    ),
+    Section(
+        "Vehicle-bridge interaction: the sprung mass",
+        "Yang and Yau's (1997) benchmark (a 25 m simply supported beam, E = 2.87 GPa, "
+        "I = 2.9 m^4, 2 303 kg/m; a 5 750 kg mass on 1 595 kN/m; 100 km/h; ten modes) coupled "
+        "in Exudyn (railbridge.interaction) against the same physics as ODEs integrated by "
+        "scipy's solve_ivp at rtol 1e-10; the limits: a very soft suspension against Fryba's "
+        "moving force, a very stiff one against the moving mass (solve_ivp); the paper's car "
+        "(any registered vehicle through the same coupling) on its FE beam's vertical modes to "
+        "130 Hz against the car's linear numpy model on the closed-form modes, solve_ivp.",
+        _interaction_checks,
+        "issue 13: 0.5 % on the peak deflection and the peak vehicle acceleration",
+        figure="position of the wheel [m]|mid-span deflection [mm]",
     ),
     Section(
         "The quasi-static design against Table 4",

@@ -38,7 +38,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     # 3: the models
     ("vehicles", "bridge"),
     # 4: the load models; the scenario that ties the models together
-    ("load_models", "scenario"),
+    ("load_models", "scenario", "interaction"),
     # 5
     ("assessment", "budget"),
     # 6: the chain
@@ -62,6 +62,7 @@ EXUDYN_MODULES = {
     "bridge.exudyn_model",
     "bridge.passage",
     "bridge.modal_passage",
+    "interaction",
 }
 """The only modules that import exudyn: those that build and step Exudyn systems."""
 

@@ -164,6 +164,7 @@ def build_vehicle(
     origin: tuple[float, float, float] = (0.0, 0.0, 0.0),
     gravity: float,
     gravity_stiffness: bool = False,
+    prefix: str = "",
 ) -> VehicleSystem:
     """Add a vehicle to an Exudyn system.
 
@@ -180,6 +181,9 @@ def build_vehicle(
     gravity_stiffness : bool
         False: the paper's linear reading (modes about the unloaded reference state);
         True: the preloaded reading (call :func:`settle` after ``mbs.Assemble()``).
+    prefix : str
+        Put before the Exudyn names of its items (``"car 2 "``: several cars in one system need
+        unique names); the returned maps stay keyed by the vehicle's own names.
 
     Returns
     -------
@@ -196,7 +200,7 @@ def build_vehicle(
         position = origin_vector + np.asarray(body.position)
         positions[body.name] = position
         created = mbs.CreateRigidBody(
-            name=body.name,
+            name=prefix + body.name,
             inertia=_inertia(body.mass, body.inertia),
             referencePosition=list(position),
             nodeType=exu.NodeType.RotationRxyz,
@@ -217,7 +221,7 @@ def build_vehicle(
     for wheel in vehicle.wheels():
         position = origin_vector + np.asarray(wheel.position)
         positions[wheel.name] = position
-        node = mbs.AddNode(NodePoint(name=wheel.name, referenceCoordinates=list(position)))
+        node = mbs.AddNode(NodePoint(name=prefix + wheel.name, referenceCoordinates=list(position)))
         wheel_nodes[wheel.name] = node
         for i, direction in enumerate(WHEEL_DIRECTIONS):
             wheel_constraints[(wheel.name, direction)] = mbs.CreateCoordinateConstraint(
@@ -236,7 +240,7 @@ def build_vehicle(
         upper, upper_local = item(spring.upper)
         lower, lower_local = item(spring.lower)
         suspension_objects[spring.name] = mbs.CreateCartesianSpringDamper(
-            name=spring.name,
+            name=prefix + spring.name,
             itemNumbers=[upper, lower],
             localPosition0=upper_local,
             localPosition1=lower_local,

@@ -1,0 +1,786 @@
+"""Vehicle-bridge interaction: vehicles riding on the deflecting deck, solved together in Exudyn.
+
+The paper's method runs each car on a rigid deck and moves its contact forces over the bridge
+afterwards (:mod:`railbridge.load_models`): the car never feels the deck move. Here the two are
+one monolithic Exudyn system: the deck on its modes (one ``NodeGenericODE2`` of modal
+coordinates), each vehicle's bodies, and each massless wheel held on the deck by a coordinate
+constraint (``ObjectConnectorCoordinateVector``),
+
+    z_wheel - phi(x_wheel(t)) . q - r(x_wheel(t)) = 0,
+
+whose row phi holds the modes' vertical displacement at the wheel's position (zero off the
+span) and r the rail's irregularity there; the pre-step function moves the row with the wheel
+(the t it receives is the end of the step). The constraint's force is the contact force, which
+the deck receives through the same row. Index-3 generalized-alpha with modified Newton
+(``shared/EXUDYN_NOTES.md``: the residual always uses the current row, so the iteration
+converges to the coupled solution; the index-2 option ignores the row's time derivative).
+
+This module holds the first vehicle model coupled so, the classical benchmark of the field: a
+sprung mass (a point mass on a spring and a dashpot over a massless wheel) crossing a simply
+supported Euler-Bernoulli beam at constant speed (:func:`sprung_mass_crossing`; L. Frýba,
+*Vibration of Solids and Structures under Moving Loads*, 1999, ch. 8; Y.-B. Yang, J.-D. Yau
+and Y.-S. Wu, *Vehicle-Bridge Interaction Dynamics*, 2004, ch. 2), with the moving force of the
+same weight beside it (the uncoupled reading). Contact is assumed never lost; a tensile
+contact force is reported, not modelled.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import exudyn as exu
+import numpy as np
+from exudyn.itemInterface import (
+    MarkerNodeCoordinate,
+    MarkerNodeCoordinates,
+    NodeGenericODE2,
+    ObjectConnectorCoordinateSpringDamper,
+    ObjectConnectorCoordinateVector,
+    ObjectGenericODE2,
+)
+
+from .arguments import integer, number
+from .bridge.beam import BeamModel
+from .bridge.damping import RayleighDamping
+from .bridge.modal_passage import modal_basis
+from .closed_form import moving_force_deflection
+from .constants import STANDARD_GRAVITY
+from .errors import ParameterError, RailbridgeWarning, SimulationError
+from .irregularities import IrregularitySet
+from .simulation import (
+    add_node_sensor,
+    add_object_sensor,
+    new_system,
+    quiet_settings,
+    read_sensor,
+)
+from .vehicles.assembly import build_vehicle, settle
+from .vehicles.base import VehicleType
+from .vehicles.train import Train
+
+__all__ = [
+    "CoupledCrossing",
+    "ModalDeck",
+    "SimplySupportedBeam",
+    "SprungMass",
+    "SprungMassCrossing",
+    "beam_deck",
+    "closed_form_deck",
+    "coupled_crossing",
+    "sprung_mass_crossing",
+]
+
+NEWTON_TOLERANCES = (1e-10, 1e-10)
+"""(relative, absolute) tolerances of the modified Newton iteration of a coupled step [-]: the
+constraint's row moves each step, so the iteration (not one solve) closes each step."""
+
+SPECTRAL_RADIUS = 1.0
+"""Generalized-alpha's spectral radius at infinity [-]: 1 is the undamped trapezoidal rule's
+accuracy (no numerical damping of the benchmark's undamped beam)."""
+
+CONSTRAINT_SPECTRAL_RADIUS = 0.9
+"""Spectral radius of :func:`coupled_crossing`, whose contact forces are the constraints'
+Lagrange multipliers [-]: at 1 (the trapezoidal rule) an index-3 multiplier oscillates from step
+to step (the paper's car on its bridge: 11 % of the contact force's dynamic range from the
+independent solution, the deflection and the carbody's acceleration within 1.4e-5 all the same);
+at 0.9, 1.9 %, and the deflection and acceleration as before."""
+
+STEPS_PER_PERIOD = 100
+"""Default steps per period of the highest mode kept and of the vehicle [-]."""
+
+
+@dataclass(frozen=True)
+class SimplySupportedBeam:
+    """A simply supported Euler-Bernoulli beam on its closed-form modes, sin(j pi x / L).
+
+    Parameters
+    ----------
+    span_length : float
+        L [m].
+    elastic_modulus, inertia : float
+        E [N/m^2] and I [m^4] of vertical bending.
+    mass_per_length : float
+        m [kg/m].
+    damping_ratio : float
+        Of every mode [-] (0: undamped, the benchmark's default).
+    """
+
+    span_length: float
+    elastic_modulus: float
+    inertia: float
+    mass_per_length: float
+    damping_ratio: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name, unit in (
+            ("span_length", "m"),
+            ("elastic_modulus", "N/m^2"),
+            ("inertia", "m^4"),
+            ("mass_per_length", "kg/m"),
+        ):
+            number(f"SimplySupportedBeam.{name}", getattr(self, name), unit, "positive")
+        number("SimplySupportedBeam.damping_ratio", self.damping_ratio, "-", "fraction")
+
+    def angular_frequencies(self, modes: int) -> np.ndarray:
+        """omega_j = (j pi / L)^2 sqrt(E I / m) [rad/s], j = 1 ... modes."""
+        j = np.arange(1, modes + 1)
+        stiffness = self.elastic_modulus * self.inertia / self.mass_per_length
+        return (j * math.pi / self.span_length) ** 2 * math.sqrt(stiffness)
+
+    def modal_mass(self) -> float:
+        """m L / 2, the same for every mode [kg]."""
+        return self.mass_per_length * self.span_length / 2.0
+
+    def shapes(self, x: float | np.ndarray, modes: int) -> np.ndarray:
+        """sin(j pi x / L) at x, zero off the span: (..., modes) [-]."""
+        x = np.asarray(x, dtype=float)
+        j = np.arange(1, modes + 1)
+        values = np.sin(np.multiply.outer(x, j) * math.pi / self.span_length)
+        on = (x >= 0.0) & (x <= self.span_length)
+        return np.where(on[..., np.newaxis], values, 0.0)
+
+
+@dataclass(frozen=True)
+class SprungMass:
+    """A point mass on a spring and a dashpot over a massless wheel.
+
+    Parameters
+    ----------
+    mass : float
+        M [kg].
+    stiffness : float
+        k [N/m].
+    damping : float
+        c [N s/m] (0: undamped).
+    """
+
+    mass: float
+    stiffness: float
+    damping: float = 0.0
+
+    def __post_init__(self) -> None:
+        number("SprungMass.mass", self.mass, "kg", "positive")
+        number("SprungMass.stiffness", self.stiffness, "N/m", "positive")
+        number("SprungMass.damping", self.damping, "N s/m", "non_negative")
+
+    @property
+    def frequency(self) -> float:
+        """sqrt(k / M) / 2 pi [Hz]."""
+        return math.sqrt(self.stiffness / self.mass) / (2.0 * math.pi)
+
+
+@dataclass(frozen=True)
+class SprungMassCrossing:
+    """The coupled crossing's histories (from the entry of the wheel to its exit).
+
+    Parameters
+    ----------
+    time : numpy.ndarray
+        [s], 0 when the wheel enters the span.
+    position : numpy.ndarray
+        The wheel's x [m].
+    midspan_deflection : numpy.ndarray
+        Upward positive [m].
+    vehicle_acceleration : numpy.ndarray
+        The mass's vertical acceleration [m/s^2].
+    contact_force : numpy.ndarray
+        Compressive positive, the vehicle's weight included [N].
+    moving_force_midspan_deflection : numpy.ndarray
+        The same beam under the constant moving force M g (uncoupled) [m].
+    modal_coordinates, modal_velocities : numpy.ndarray
+        (n_t, modes) [m] and [m/s].
+    vehicle_displacement, vehicle_velocity : numpy.ndarray
+        The mass's vertical motion from its static position [m] and [m/s].
+    """
+
+    time: np.ndarray
+    position: np.ndarray
+    midspan_deflection: np.ndarray
+    vehicle_acceleration: np.ndarray
+    contact_force: np.ndarray
+    moving_force_midspan_deflection: np.ndarray
+    modal_coordinates: np.ndarray
+    modal_velocities: np.ndarray
+    vehicle_displacement: np.ndarray
+    vehicle_velocity: np.ndarray
+
+    def unloading(self) -> dict[str, float | bool]:
+        """The wheel's unloading Delta Q / Q_0 (a running-safety indicator): its largest value,
+        when and where, and whether the contact force would have become tensile."""
+        static = float(self.contact_force[0])
+        index = int(np.argmin(self.contact_force))
+        return {
+            "static_wheel_load_N": static,
+            "max_unloading": float((static - self.contact_force[index]) / static),
+            "time_s": float(self.time[index]),
+            "position_m": float(self.position[index]),
+            "tensile": bool(self.contact_force[index] < 0.0),
+        }
+
+    def summary(self) -> dict[str, float]:
+        """The benchmark's figures (deflections as positive magnitudes)."""
+        peak = int(np.argmax(-self.midspan_deflection))
+        return {
+            "peak_midspan_deflection_m": float(-self.midspan_deflection[peak]),
+            "position_at_peak_m": float(self.position[peak]),
+            "peak_vehicle_acceleration_m_s2": float(np.max(np.abs(self.vehicle_acceleration))),
+            "contact_force_min_N": float(np.min(self.contact_force)),
+            "contact_force_max_N": float(np.max(self.contact_force)),
+            "moving_force_peak_midspan_deflection_m": float(
+                np.max(-self.moving_force_midspan_deflection)
+            ),
+        }
+
+
+def sprung_mass_crossing(
+    beam: SimplySupportedBeam,
+    vehicle: SprungMass,
+    speed: float,
+    *,
+    modes: int = 10,
+    time_step: float | None = None,
+    gravity: float = STANDARD_GRAVITY,
+) -> SprungMassCrossing:
+    """A sprung mass crossing a simply supported beam at constant speed, coupled (Exudyn).
+
+    The wheel enters at x = 0 at t = 0 with the vehicle in static equilibrium (the spring
+    compressed by M g / k, at rest) and the beam at rest undeformed; the run ends when the wheel
+    leaves (x = L). The beam's own weight is left out (its static deflection does not interact).
+
+    Parameters
+    ----------
+    beam : SimplySupportedBeam
+    vehicle : SprungMass
+    speed : float
+        [m/s].
+    modes : int
+        Beam modes kept [-].
+    time_step : float, optional
+        [s]; by default :data:`STEPS_PER_PERIOD` steps a period of the highest mode kept or of
+        the vehicle, whichever is shorter, and at least 200 steps over the span.
+    gravity : float
+        [m/s^2].
+    """
+    speed = number("speed", speed, "m/s", "positive")
+    modes = integer("modes", modes, minimum=1)
+    gravity = number("gravity", gravity, "m/s^2", "non_negative")
+    omega = beam.angular_frequencies(modes)
+    crossing = beam.span_length / speed
+    if time_step is None:
+        highest = max(float(omega[-1]), 2.0 * math.pi * vehicle.frequency)
+        time_step = min(2.0 * math.pi / highest / STEPS_PER_PERIOD, crossing / 200.0)
+    time_step = number("time_step", time_step, "s", "positive")
+    steps = max(int(round(crossing / time_step)), 1)
+    time_step = crossing / steps
+    if steps > 10_000_000:
+        raise ParameterError(f"time_step gives {steps} steps over the span; at most 1e7 [-]")
+    modal_mass = beam.modal_mass()
+    masses = np.full(modes, modal_mass)
+    stiffness = masses * omega**2
+    damping = 2.0 * beam.damping_ratio * omega * masses
+    weight = vehicle.mass * gravity
+
+    system = new_system()
+    mbs = system.mbs
+    deck = mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=modes,
+            referenceCoordinates=[0.0] * modes,
+            initialCoordinates=[0.0] * modes,
+            initialCoordinates_t=[0.0] * modes,
+        )
+    )
+    mbs.AddObject(
+        ObjectGenericODE2(
+            nodeNumbers=[deck],
+            massMatrix=exu.MatrixContainer(np.diag(masses)),
+            stiffnessMatrix=exu.MatrixContainer(np.diag(stiffness)),
+            dampingMatrix=exu.MatrixContainer(np.diag(damping)),
+        )
+    )
+    body = mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=1,
+            referenceCoordinates=[0.0],
+            initialCoordinates=[0.0],
+            initialCoordinates_t=[0.0],
+        )
+    )
+    mbs.AddObject(
+        ObjectGenericODE2(
+            nodeNumbers=[body],
+            massMatrix=exu.MatrixContainer(np.array([[vehicle.mass]])),
+            forceVector=[-weight],
+        )
+    )
+    wheel = mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=1,
+            referenceCoordinates=[0.0],
+            initialCoordinates=[0.0],
+            initialCoordinates_t=[0.0],
+        )
+    )
+    body_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=body, coordinate=0))
+    wheel_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=wheel, coordinate=0))
+    # force on the body's marker k (z_wheel - z_body - offset) upwards: offset -M g / k leaves
+    # the spring carrying M g at z_body = z_wheel (the static equilibrium the vehicle enters in)
+    suspension = mbs.AddObject(
+        ObjectConnectorCoordinateSpringDamper(
+            markerNumbers=[body_marker, wheel_marker],
+            stiffness=vehicle.stiffness,
+            damping=vehicle.damping,
+            offset=-weight / vehicle.stiffness,
+        )
+    )
+    deck_markers = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=deck))
+    wheel_markers = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=wheel))
+    contact = mbs.AddObject(
+        ObjectConnectorCoordinateVector(
+            markerNumbers=[deck_markers, wheel_markers],
+            scalingMarker0=np.zeros((1, modes)),
+            scalingMarker1=np.ones((1, 1)),
+            offset=[0.0],
+        )
+    )
+    sensors = {
+        "deck": add_node_sensor(mbs, deck, "displacement"),
+        "deck rate": add_node_sensor(mbs, deck, "velocity"),
+        "body": add_node_sensor(mbs, body, "acceleration"),
+        "body position": add_node_sensor(mbs, body, "displacement"),
+        "body rate": add_node_sensor(mbs, body, "velocity"),
+        "suspension": add_object_sensor(mbs, suspension, "force"),
+    }
+    shapes = beam.shapes
+
+    def pre_step(main_system: object, t: float) -> bool:
+        row = shapes(speed * min(t, crossing), modes)[np.newaxis, :]
+        mbs.SetObjectParameter(contact, "scalingMarker0", row)
+        return True
+
+    mbs.Assemble()
+    mbs.SetPreStepUserFunction(pre_step)
+    settings = quiet_settings(sparse=False)
+    settings.solution.sensors.writePeriod = time_step
+    integration = settings.timeIntegration
+    integration.endTime = crossing
+    integration.numberOfSteps = steps
+    integration.generalizedAlpha.spectralRadius = SPECTRAL_RADIUS
+    integration.newton.useModifiedNewton = True
+    integration.newton.relativeTolerance, integration.newton.absoluteTolerance = NEWTON_TOLERANCES
+    printing = exu.config.printToConsole
+    exu.config.printToConsole = False
+    try:
+        success = mbs.SolveDynamic(settings, storeSolver=False)
+    except (exu.ExudynError, RuntimeError) as error:
+        raise SimulationError(f"coupled sprung-mass crossing failed: {error}") from error
+    finally:
+        exu.config.printToConsole = printing
+        mbs.SetPreStepUserFunction(0)
+    if success is False:
+        raise SimulationError(
+            "coupled sprung-mass crossing failed (Exudyn's solver returned False)"
+        )
+    read = {
+        name: read_sensor(
+            mbs, sensor, time_step=time_step, number_of_steps=steps, what="coupled crossing"
+        )[1]
+        for name, sensor in sensors.items()
+    }
+    time = np.arange(steps + 1) * time_step
+    position = speed * time
+    middle = beam.shapes(beam.span_length / 2.0, modes)
+    q = np.array(read["deck"])
+    # the suspension's force output is k (z_wheel - z_body - offset) + c (...): upward on the
+    # body, the compressive contact force of a massless wheel
+    contact_force = np.array(read["suspension"][:, 0])
+    tensile = np.flatnonzero(contact_force < 0.0)
+    if tensile.size:
+        first = int(tensile[0])
+        warnings.warn(
+            f"sprung-mass crossing: the contact force would be tensile (the wheel would lift) "
+            f"from t = {time[first]:.4g} s, x = {position[first]:.3g} m, "
+            f"{tensile.size} of {time.size} steps; contact is assumed never lost",
+            RailbridgeWarning,
+            stacklevel=2,
+        )
+    return SprungMassCrossing(
+        time=time,
+        position=position,
+        midspan_deflection=q @ middle,
+        vehicle_acceleration=np.array(read["body"][:, 0]),
+        contact_force=contact_force,
+        moving_force_midspan_deflection=np.ravel(
+            moving_force_deflection(
+                beam.span_length / 2.0,
+                time,
+                -weight,
+                speed,
+                beam.span_length,
+                beam.elastic_modulus * beam.inertia,
+                beam.mass_per_length,
+                beam.damping_ratio,
+                modes,
+            )
+        ),
+        modal_coordinates=q,
+        modal_velocities=np.array(read["deck rate"]),
+        vehicle_displacement=np.array(read["body position"][:, 0]),
+        vehicle_velocity=np.array(read["body rate"][:, 0]),
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Any vehicle type on a deck's modes
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ModalDeck:
+    """A deck on its modes, as the coupled crossing needs it: per mode its circular frequency,
+    modal mass and modal damping, and its shapes at the nodes along the track, from which the
+    vertical displacement of a rail point at (x, y) is interpolated.
+
+    Parameters
+    ----------
+    span_length : float
+        [m]; the track leaves the deck at 0 and at the span length.
+    omega, modal_mass, modal_damping : numpy.ndarray
+        (modes,) [rad/s], [kg], [kg/s] (the diagonal damping c_j).
+    nodes : numpy.ndarray
+        (n_nodes,) x of the nodes [m].
+    vertical, slope, twist : numpy.ndarray
+        (n_nodes, modes) each mode's uz [m], its ry (= -dw/dx) [rad] and its rx [rad] at the
+        nodes: uz by Hermite cubics (uz and ry), the twist linear, y rx added at lateral offset y.
+    """
+
+    span_length: float
+    omega: np.ndarray
+    modal_mass: np.ndarray
+    modal_damping: np.ndarray
+    nodes: np.ndarray
+    vertical: np.ndarray
+    slope: np.ndarray
+    twist: np.ndarray
+
+    @property
+    def number_of_modes(self) -> int:
+        return int(self.omega.size)
+
+    def rows(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """(n_points, modes): each mode's vertical displacement at the rail points (x, y) (zero
+        off the deck)."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        nodes = self.nodes
+        element = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
+        length = nodes[element + 1] - nodes[element]
+        xi = np.clip((x - nodes[element]) / length, 0.0, 1.0)
+        xi2, xi3 = xi**2, xi**3
+        n1, n2 = 1 - 3 * xi2 + 2 * xi3, length * (xi - 2 * xi2 + xi3)
+        n3, n4 = 3 * xi2 - 2 * xi3, length * (xi3 - xi2)
+        a, b = element, element + 1
+        # w = N1 uz_a - N2 ry_a + N3 uz_b - N4 ry_b (ry = -dw/dx), the twist linear
+        vertical = (
+            n1[:, None] * self.vertical[a]
+            - n2[:, None] * self.slope[a]
+            + n3[:, None] * self.vertical[b]
+            - n4[:, None] * self.slope[b]
+        )
+        twist = (1 - xi)[:, None] * self.twist[a] + xi[:, None] * self.twist[b]
+        on = (x >= 0.0) & (x <= self.span_length)
+        return np.where(on[:, None], vertical + y[:, None] * twist, 0.0)
+
+
+def closed_form_deck(beam: SimplySupportedBeam, modes: int, nodes: int = 201) -> ModalDeck:
+    """The simply supported beam's closed-form modes, sin(j pi x / L), sampled at ``nodes``
+    points (their slopes with them, so the Hermite interpolation is of fourth order)."""
+    x = np.linspace(0.0, beam.span_length, nodes)
+    omega = beam.angular_frequencies(modes)
+    j = np.arange(1, modes + 1) * math.pi / beam.span_length
+    masses = np.full(modes, beam.modal_mass())
+    return ModalDeck(
+        span_length=beam.span_length,
+        omega=omega,
+        modal_mass=masses,
+        modal_damping=2.0 * beam.damping_ratio * omega * masses,
+        nodes=x,
+        vertical=np.sin(np.outer(x, j)),
+        slope=-(j * np.cos(np.outer(x, j))),
+        twist=np.zeros((nodes, modes)),
+    )
+
+
+def beam_deck(
+    model: BeamModel,
+    *,
+    cutoff_frequency: float,
+    damping: RayleighDamping | tuple[float, float] | None = None,
+    families: tuple[str, ...] | None = ("vertical bending", "torsion"),
+) -> ModalDeck:
+    """A railbridge beam's modes (mass-normalised, from the FE beam) up to the cutoff, of the
+    given families (the vertical ones and the twist that an eccentric track feels, by
+    default); Rayleigh damping alpha + beta omega^2 per mode."""
+    basis = modal_basis(model, float(cutoff_frequency), families)
+    shapes = basis.modes.shapes
+    omega = basis.omega
+    alpha, beta = damping if damping is not None else (0.0, 0.0)
+    per_node = shapes.reshape(model.number_of_nodes, 6, -1)
+    return ModalDeck(
+        span_length=float(model.node_positions[-1]),
+        omega=omega,
+        modal_mass=np.ones(omega.size),
+        modal_damping=alpha + beta * omega**2,
+        nodes=np.asarray(model.node_positions, dtype=float),
+        vertical=per_node[:, 2, :],
+        slope=per_node[:, 4, :],
+        twist=per_node[:, 3, :],
+    )
+
+
+@dataclass(frozen=True)
+class CoupledCrossing:
+    """A vehicle's coupled crossing of a deck.
+
+    Parameters
+    ----------
+    time : numpy.ndarray
+        [s], 0 when the front wheel enters the deck.
+    modal_coordinates : numpy.ndarray
+        (n_t, modes).
+    contact_forces : dict of str to numpy.ndarray
+        Each wheel's vertical contact force, compressive positive [N].
+    wheel_positions : dict of str to numpy.ndarray
+        Each wheel's x along the deck [m].
+    body_accelerations : dict of str to numpy.ndarray
+        Each body's vertical acceleration [m/s^2].
+    deck : ModalDeck
+    """
+
+    time: np.ndarray
+    modal_coordinates: np.ndarray
+    contact_forces: dict[str, np.ndarray]
+    wheel_positions: dict[str, np.ndarray]
+    body_accelerations: dict[str, np.ndarray]
+    deck: ModalDeck
+
+    def deflection(self, x: float, y: float = 0.0) -> np.ndarray:
+        """The deck's vertical displacement at (x, y) [m], upward positive."""
+        return self.modal_coordinates @ self.deck.rows(np.array([x]), np.array([y]))[0]
+
+    def unloading(self) -> dict[str, dict[str, float | bool]]:
+        """Each wheel's largest unloading Delta Q / Q_0, its time and place, and whether its
+        contact force would have become tensile."""
+        out = {}
+        for name, force in self.contact_forces.items():
+            static = float(force[0])
+            index = int(np.argmin(force))
+            out[name] = {
+                "static_wheel_load_N": static,
+                "max_unloading": float((static - force[index]) / static),
+                "time_s": float(self.time[index]),
+                "position_m": float(self.wheel_positions[name][index]),
+                "tensile": bool(force[index] < 0.0),
+            }
+        return out
+
+
+def coupled_crossing(
+    deck: ModalDeck,
+    vehicle: VehicleType | Train,
+    speed: float,
+    *,
+    eccentricity: float = 0.0,
+    gravity: float = STANDARD_GRAVITY,
+    time_step: float | None = None,
+    time_after: float = 0.0,
+    irregularities: IrregularitySet | None = None,
+) -> CoupledCrossing:
+    """Any registered vehicle, or a whole train of them, crossing a deck on its modes, solved
+    together (Exudyn): every car on the deck at the same time in one system.
+
+    The vehicle is built as on the rigid deck (:func:`railbridge.vehicles.assembly.build_vehicle`,
+    the paper's linear reading), each wheel's vertical ground constraint replaced by the
+    coupling constraint of the module docstring (the lateral and longitudinal ones stay on
+    ground: the deck's lateral motion is not fed back). It enters with its front wheel at
+    x = 0 at t = 0 in static equilibrium on the rigid track before the deck (settled there),
+    the deck at rest; the run ends ``time_after`` after its last wheel leaves. With
+    ``irregularities``, each wheel reads its rail at its own track position (x along the deck,
+    0 at the first bearing): the vertical irregularity minus its car's notch on that wheel into
+    the coupling's offset, the lateral one into its lateral ground constraint (the rigid-deck
+    run's "wheel" sampling); they should be zero where the wheels start (the car settles on
+    smooth rails).
+
+    Parameters
+    ----------
+    deck : ModalDeck
+    vehicle : VehicleType or Train
+        One vehicle, or a train (its vehicle at each of its ``car_offsets`` behind the first):
+        then wheels and bodies are named ``"car 2 axle 1 left"``, ``"car 2 carbody"``, ...
+    speed : float
+        [m/s].
+    eccentricity : float
+        Of the track axis from the deck axis, + left [m]; a wheel runs at eccentricity + its y.
+    gravity : float
+        [m/s^2].
+    time_step : float, optional
+        [s]; by default :data:`STEPS_PER_PERIOD` steps a period of the highest mode kept, at
+        most 1 ms.
+    time_after : float
+        [s].
+    irregularities : IrregularitySet, optional
+        Rail undulations and wheel notches; None: smooth rails.
+    """
+    speed = number("speed", speed, "m/s", "positive")
+    eccentricity = number("eccentricity", eccentricity, "m", "any")
+    gravity = number("gravity", gravity, "m/s^2", "non_negative")
+    time_after = number("time_after", time_after, "s", "non_negative")
+    if isinstance(vehicle, Train):
+        car_type, offsets = vehicle.vehicle, tuple(float(o) for o in vehicle.car_offsets)
+        prefixes = [f"car {number} " for number in range(1, len(offsets) + 1)]
+    else:
+        car_type, offsets, prefixes = vehicle, (0.0,), [""]
+    wheels = car_type.wheels()
+    # every wheel of every car, in the train's frame
+    local_x = np.array([w.position[0] - offset for offset in offsets for w in wheels])
+    front, rear = float(np.max(local_x)), float(np.min(local_x))
+    lateral = np.array([eccentricity + w.position[1] for _ in offsets for w in wheels])
+    names = [prefix + w.name for prefix in prefixes for w in wheels]
+    rails = [w.rail for _ in offsets for w in wheels]
+    notched = [(car, w.name) for car in range(1, len(offsets) + 1) for w in wheels]
+    heights = np.array([float(w.position[2]) for _ in offsets for w in wheels])
+    duration = (deck.span_length + front - rear) / speed + time_after
+    if time_step is None:
+        time_step = min(2.0 * math.pi / float(deck.omega[-1]) / STEPS_PER_PERIOD, 1e-3)
+    time_step = number("time_step", time_step, "s", "positive")
+    steps = max(int(math.ceil(duration / time_step)), 1)
+    if steps > 10_000_000:
+        raise ParameterError(f"time_step gives {steps} steps; at most 1e7 [-]")
+    modes = deck.number_of_modes
+
+    system = new_system()
+    mbs = system.mbs
+    zeros = [0.0] * modes
+    deck_node = mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=modes,
+            referenceCoordinates=zeros,
+            initialCoordinates=zeros,
+            initialCoordinates_t=zeros,
+        )
+    )
+    mbs.AddObject(
+        ObjectGenericODE2(
+            nodeNumbers=[deck_node],
+            massMatrix=exu.MatrixContainer(np.diag(deck.modal_mass)),
+            stiffnessMatrix=exu.MatrixContainer(np.diag(deck.modal_mass * deck.omega**2)),
+            dampingMatrix=exu.MatrixContainer(np.diag(deck.modal_damping)),
+        )
+    )
+    deck_marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=deck_node))
+    sensors = {"deck": add_node_sensor(mbs, deck_node, "displacement")}
+    cars, items, lateral_items = [], [], []
+    for prefix, offset in zip(prefixes, offsets, strict=True):
+        built = build_vehicle(
+            mbs, car_type, origin=(-offset, 0.0, 0.0), gravity=gravity, prefix=prefix
+        )
+        cars.append(built)
+        for wheel in wheels:
+            ground = built.wheel_constraints[(wheel.name, "z")]
+            mbs.SetObjectParameter(ground, "activeConnector", False)
+            lateral_items.append(built.wheel_constraints[(wheel.name, "y")])
+            marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=built.wheel_nodes[wheel.name]))
+            # the marker includes the node's reference position: its z goes into the offset
+            coupling = mbs.AddObject(
+                ObjectConnectorCoordinateVector(
+                    markerNumbers=[deck_marker, marker],
+                    scalingMarker0=np.zeros((1, modes)),
+                    scalingMarker1=np.array([[0.0, 0.0, 1.0]]),
+                    offset=[float(wheel.position[2])],
+                )
+            )
+            items.append(coupling)
+            sensors[prefix + wheel.name] = add_object_sensor(mbs, coupling, "force")
+        for body in car_type.bodies():
+            sensors[f"body {prefix}{body.name}"] = add_node_sensor(
+                mbs, built.body_nodes[body.name], "acceleration"
+            )
+    shift = local_x - front
+
+    def pre_step(main_system: object, t: float) -> bool:
+        x = speed * min(t, duration) + shift
+        rows = deck.rows(x, lateral)
+        for item, row in zip(items, rows, strict=True):
+            mbs.SetObjectParameter(item, "scalingMarker0", row[np.newaxis, :])
+        if irregularities is not None:
+            vertical, side = wheel_inputs(x)
+            for k, item in enumerate(items):
+                mbs.SetObjectParameter(item, "offset", [heights[k] + vertical[k]])
+                mbs.SetObjectParameter(lateral_items[k], "offset", float(side[k]))
+        return True
+
+    def wheel_inputs(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        vertical = np.empty(x.size)
+        side = np.empty(x.size)
+        for k, (rail, (car, wheel)) in enumerate(zip(rails, notched, strict=True)):
+            position = x[k : k + 1]
+            depth = irregularities.notch(car, wheel, position)[0]
+            vertical[k] = irregularities.rail(rail, "vertical", position)[0] - depth
+            side[k] = irregularities.rail(rail, "lateral", position)[0]
+        return vertical, side
+
+    mbs.Assemble()
+    settle(mbs, cars[0])  # every car on the rigid track before the deck (every row zero)
+    mbs.SetPreStepUserFunction(pre_step)
+    settings = quiet_settings()  # sparse: a train's bodies and wheels are many
+    settings.solution.sensors.writePeriod = time_step
+    integration = settings.timeIntegration
+    integration.endTime = steps * time_step
+    integration.numberOfSteps = steps
+    integration.generalizedAlpha.spectralRadius = CONSTRAINT_SPECTRAL_RADIUS
+    integration.newton.useModifiedNewton = True
+    integration.newton.relativeTolerance, integration.newton.absoluteTolerance = NEWTON_TOLERANCES
+    printing = exu.config.printToConsole
+    exu.config.printToConsole = False
+    try:
+        success = mbs.SolveDynamic(settings, storeSolver=False)
+    except (exu.ExudynError, RuntimeError) as error:
+        raise SimulationError(f"coupled crossing of {car_type.name!r} failed: {error}") from error
+    finally:
+        exu.config.printToConsole = printing
+        mbs.SetPreStepUserFunction(0)
+    if success is False:
+        raise SimulationError(
+            f"coupled crossing of {car_type.name!r} failed (solver returned False)"
+        )
+    read = {
+        name: read_sensor(
+            mbs, sensor, time_step=time_step, number_of_steps=steps, what="coupled crossing"
+        )[1]
+        for name, sensor in sensors.items()
+    }
+    time = np.arange(steps + 1) * time_step
+    # the constraint's force is minus the compressive contact force (+1 on the wheel)
+    forces = {name: -np.array(read[name][:, 0]) for name in names}
+    tensile = [name for name, force in forces.items() if np.min(force) < 0.0]
+    if tensile:
+        warnings.warn(
+            f"coupled crossing of {car_type.name!r}: the contact force would be tensile at "
+            f"{', '.join(tensile)}; contact is assumed never lost",
+            RailbridgeWarning,
+            stacklevel=2,
+        )
+    return CoupledCrossing(
+        time=time,
+        modal_coordinates=np.array(read["deck"]),
+        contact_forces=forces,
+        wheel_positions={name: speed * time + shift[k] for k, name in enumerate(names)},
+        body_accelerations={
+            prefix + body.name: np.array(read[f"body {prefix}{body.name}"][:, 2])
+            for prefix in prefixes
+            for body in car_type.bodies()
+        },
+        deck=deck,
+    )
