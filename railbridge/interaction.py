@@ -9,7 +9,9 @@ constraint (``ObjectConnectorCoordinateVector``),
     z_wheel - phi(x_wheel(t)) . q - r(x_wheel(t)) = 0,
 
 whose row phi holds the modes' vertical displacement at the wheel's position (zero off the
-span) and r the rail's irregularity there; the pre-step function moves the row with the wheel
+span) and r the rail's irregularity there (zero so far: the rails are smooth in this module
+for now, the irregularities coupled being the next step); the pre-step function moves the row
+with the wheel
 (the t it receives is the end of the step). The constraint's force is the contact force, which
 the deck receives through the same row. Index-3 generalized-alpha with modified Newton
 (``shared/EXUDYN_NOTES.md``: the residual always uses the current row, so the iteration
@@ -48,7 +50,6 @@ from .bridge.modal_passage import modal_basis
 from .closed_form import moving_force_deflection
 from .constants import STANDARD_GRAVITY
 from .errors import ParameterError, RailbridgeWarning, SimulationError
-from .irregularities import IrregularitySet
 from .simulation import (
     add_node_sensor,
     add_object_sensor,
@@ -596,7 +597,6 @@ def coupled_crossing(
     gravity: float = STANDARD_GRAVITY,
     time_step: float | None = None,
     time_after: float = 0.0,
-    irregularities: IrregularitySet | None = None,
 ) -> CoupledCrossing:
     """Any registered vehicle, or a whole train of them, crossing a deck on its modes, solved
     together (Exudyn): every car on the deck at the same time in one system.
@@ -606,12 +606,8 @@ def coupled_crossing(
     coupling constraint of the module docstring (the lateral and longitudinal ones stay on
     ground: the deck's lateral motion is not fed back). It enters with its front wheel at
     x = 0 at t = 0 in static equilibrium on the rigid track before the deck (settled there),
-    the deck at rest; the run ends ``time_after`` after its last wheel leaves. With
-    ``irregularities``, each wheel reads its rail at its own track position (x along the deck,
-    0 at the first bearing): the vertical irregularity minus its car's notch on that wheel into
-    the coupling's offset, the lateral one into its lateral ground constraint (the rigid-deck
-    run's "wheel" sampling); they should be zero where the wheels start (the car settles on
-    smooth rails).
+    the deck at rest; the run ends ``time_after`` after its last wheel leaves. Smooth rails:
+    the rail irregularities and notches are not coupled yet.
 
     Parameters
     ----------
@@ -630,8 +626,6 @@ def coupled_crossing(
         most 1 ms.
     time_after : float
         [s].
-    irregularities : IrregularitySet, optional
-        Rail undulations and wheel notches; None: smooth rails.
     """
     speed = number("speed", speed, "m/s", "positive")
     eccentricity = number("eccentricity", eccentricity, "m", "any")
@@ -648,9 +642,7 @@ def coupled_crossing(
     front, rear = float(np.max(local_x)), float(np.min(local_x))
     lateral = np.array([eccentricity + w.position[1] for _ in offsets for w in wheels])
     names = [prefix + w.name for prefix in prefixes for w in wheels]
-    rails = [w.rail for _ in offsets for w in wheels]
-    notched = [(car, w.name) for car in range(1, len(offsets) + 1) for w in wheels]
-    heights = np.array([float(w.position[2]) for _ in offsets for w in wheels])
+
     duration = (deck.span_length + front - rear) / speed + time_after
     if time_step is None:
         time_step = min(2.0 * math.pi / float(deck.omega[-1]) / STEPS_PER_PERIOD, 1e-3)
@@ -681,7 +673,7 @@ def coupled_crossing(
     )
     deck_marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=deck_node))
     sensors = {"deck": add_node_sensor(mbs, deck_node, "displacement")}
-    cars, items, lateral_items = [], [], []
+    cars, items = [], []
     for prefix, offset in zip(prefixes, offsets, strict=True):
         built = build_vehicle(
             mbs, car_type, origin=(-offset, 0.0, 0.0), gravity=gravity, prefix=prefix
@@ -690,7 +682,6 @@ def coupled_crossing(
         for wheel in wheels:
             ground = built.wheel_constraints[(wheel.name, "z")]
             mbs.SetObjectParameter(ground, "activeConnector", False)
-            lateral_items.append(built.wheel_constraints[(wheel.name, "y")])
             marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=built.wheel_nodes[wheel.name]))
             # the marker includes the node's reference position: its z goes into the offset
             coupling = mbs.AddObject(
@@ -714,22 +705,7 @@ def coupled_crossing(
         rows = deck.rows(x, lateral)
         for item, row in zip(items, rows, strict=True):
             mbs.SetObjectParameter(item, "scalingMarker0", row[np.newaxis, :])
-        if irregularities is not None:
-            vertical, side = wheel_inputs(x)
-            for k, item in enumerate(items):
-                mbs.SetObjectParameter(item, "offset", [heights[k] + vertical[k]])
-                mbs.SetObjectParameter(lateral_items[k], "offset", float(side[k]))
         return True
-
-    def wheel_inputs(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        vertical = np.empty(x.size)
-        side = np.empty(x.size)
-        for k, (rail, (car, wheel)) in enumerate(zip(rails, notched, strict=True)):
-            position = x[k : k + 1]
-            depth = irregularities.notch(car, wheel, position)[0]
-            vertical[k] = irregularities.rail(rail, "vertical", position)[0] - depth
-            side[k] = irregularities.rail(rail, "lateral", position)[0]
-        return vertical, side
 
     mbs.Assemble()
     settle(mbs, cars[0])  # every car on the rigid track before the deck (every row zero)
