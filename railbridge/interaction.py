@@ -30,7 +30,9 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import exudyn as exu
 import numpy as np
@@ -362,34 +364,16 @@ def sprung_mass_crossing(
         return True
 
     mbs.Assemble()
-    mbs.SetPreStepUserFunction(pre_step)
-    settings = quiet_settings(sparse=False)
-    settings.solution.sensors.writePeriod = time_step
-    integration = settings.timeIntegration
-    integration.endTime = crossing
-    integration.numberOfSteps = steps
-    integration.generalizedAlpha.spectralRadius = SPECTRAL_RADIUS
-    integration.newton.useModifiedNewton = True
-    integration.newton.relativeTolerance, integration.newton.absoluteTolerance = NEWTON_TOLERANCES
-    printing = exu.config.printToConsole
-    exu.config.printToConsole = False
-    try:
-        success = mbs.SolveDynamic(settings, storeSolver=False)
-    except (exu.ExudynError, RuntimeError) as error:
-        raise SimulationError(f"coupled sprung-mass crossing failed: {error}") from error
-    finally:
-        exu.config.printToConsole = printing
-        mbs.SetPreStepUserFunction(0)
-    if success is False:
-        raise SimulationError(
-            "coupled sprung-mass crossing failed (Exudyn's solver returned False)"
-        )
-    read = {
-        name: read_sensor(
-            mbs, sensor, time_step=time_step, number_of_steps=steps, what="coupled crossing"
-        )[1]
-        for name, sensor in sensors.items()
-    }
+    read = _solve_coupled(
+        mbs,
+        pre_step,
+        sensors,
+        time_step=time_step,
+        steps=steps,
+        spectral_radius=SPECTRAL_RADIUS,
+        sparse=False,
+        what="coupled sprung-mass crossing",
+    )
     time = np.arange(steps + 1) * time_step
     position = speed * time
     middle = beam.shapes(beam.span_length / 2.0, modes)
@@ -709,34 +693,16 @@ def coupled_crossing(
 
     mbs.Assemble()
     settle(mbs, cars[0])  # every car on the rigid track before the deck (every row zero)
-    mbs.SetPreStepUserFunction(pre_step)
-    settings = quiet_settings()  # sparse: a train's bodies and wheels are many
-    settings.solution.sensors.writePeriod = time_step
-    integration = settings.timeIntegration
-    integration.endTime = steps * time_step
-    integration.numberOfSteps = steps
-    integration.generalizedAlpha.spectralRadius = CONSTRAINT_SPECTRAL_RADIUS
-    integration.newton.useModifiedNewton = True
-    integration.newton.relativeTolerance, integration.newton.absoluteTolerance = NEWTON_TOLERANCES
-    printing = exu.config.printToConsole
-    exu.config.printToConsole = False
-    try:
-        success = mbs.SolveDynamic(settings, storeSolver=False)
-    except (exu.ExudynError, RuntimeError) as error:
-        raise SimulationError(f"coupled crossing of {car_type.name!r} failed: {error}") from error
-    finally:
-        exu.config.printToConsole = printing
-        mbs.SetPreStepUserFunction(0)
-    if success is False:
-        raise SimulationError(
-            f"coupled crossing of {car_type.name!r} failed (solver returned False)"
-        )
-    read = {
-        name: read_sensor(
-            mbs, sensor, time_step=time_step, number_of_steps=steps, what="coupled crossing"
-        )[1]
-        for name, sensor in sensors.items()
-    }
+    read = _solve_coupled(
+        mbs,
+        pre_step,
+        sensors,
+        time_step=time_step,
+        steps=steps,
+        spectral_radius=CONSTRAINT_SPECTRAL_RADIUS,
+        sparse=True,  # a train's bodies and wheels are many
+        what=f"coupled crossing of {car_type.name!r}",
+    )
     time = np.arange(steps + 1) * time_step
     # the constraint's force is minus the compressive contact force (+1 on the wheel)
     forces = {name: -np.array(read[name][:, 0]) for name in names}
@@ -760,3 +726,42 @@ def coupled_crossing(
         },
         deck=deck,
     )
+
+
+def _solve_coupled(
+    mbs: Any,
+    pre_step: Callable[[Any, float], bool],
+    sensors: dict[str, int],
+    *,
+    time_step: float,
+    steps: int,
+    spectral_radius: float,
+    sparse: bool,
+    what: str,
+) -> dict[str, np.ndarray]:
+    """Step an assembled coupled system by generalized-alpha with modified Newton, the pre-step
+    function moving the wheels' rows; the sensors' histories on the step grid."""
+    mbs.SetPreStepUserFunction(pre_step)
+    settings = quiet_settings(sparse=sparse)
+    settings.solution.sensors.writePeriod = time_step
+    integration = settings.timeIntegration
+    integration.endTime = steps * time_step
+    integration.numberOfSteps = steps
+    integration.generalizedAlpha.spectralRadius = spectral_radius
+    integration.newton.useModifiedNewton = True
+    integration.newton.relativeTolerance, integration.newton.absoluteTolerance = NEWTON_TOLERANCES
+    printing = exu.config.printToConsole
+    exu.config.printToConsole = False
+    try:
+        success = mbs.SolveDynamic(settings, storeSolver=False)
+    except (exu.ExudynError, RuntimeError) as error:
+        raise SimulationError(f"{what} failed: {error}") from error
+    finally:
+        exu.config.printToConsole = printing
+        mbs.SetPreStepUserFunction(0)
+    if success is False:
+        raise SimulationError(f"{what} failed (Exudyn's solver returned False)")
+    return {
+        name: read_sensor(mbs, sensor, time_step=time_step, number_of_steps=steps, what=what)[1]
+        for name, sensor in sensors.items()
+    }

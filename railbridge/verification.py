@@ -788,9 +788,9 @@ DER_TOLERANCE = 0.05
 approximation; the test records the measured band."""
 
 
-def _der_checks() -> tuple[list[Check], dict]:
-    from .bridge.simple_span import der_acceleration
-
+def _simplified_checks(method: str, estimate: Callable, tolerance: float) -> list[Check]:
+    """A simplified method's peak mid-span acceleration at each HSLM-A train's resonance
+    n_0 D against the first mode's time integration on the HSLM span."""
     checks = []
     for number in sorted(HSLM_A):
         train = hslm_a(number)
@@ -800,15 +800,21 @@ def _der_checks() -> tuple[list[Check], dict]:
         )
         checks.append(
             _relative(
-                f"HSLM-A{number} at its resonance n_0 D = {speed * 3.6:.0f} km/h: DER against "
-                f"the first mode's time integration",
-                der_acceleration(HSLM_SPAN, train, speed),
+                f"HSLM-A{number} at its resonance n_0 D = {speed * 3.6:.0f} km/h: {method} "
+                f"against the first mode's time integration",
+                estimate(HSLM_SPAN, train, speed),
                 integrated,
                 "m/s^2",
-                DER_TOLERANCE,
+                tolerance,
             )
         )
-    return checks, {}
+    return checks
+
+
+def _der_checks() -> tuple[list[Check], dict]:
+    from .bridge.simple_span import der_acceleration
+
+    return _simplified_checks("DER", der_acceleration, DER_TOLERANCE), {}
 
 
 LIR_TOLERANCE = 0.12
@@ -819,24 +825,7 @@ approximation, mostly on the safe side; the test records the measured band."""
 def _lir_checks() -> tuple[list[Check], dict]:
     from .bridge.simple_span import lir_acceleration
 
-    checks = []
-    for number in sorted(HSLM_A):
-        train = hslm_a(number)
-        speed = HSLM_SPAN.first_frequency * HSLM_A[number][1]
-        integrated = float(
-            np.max(np.abs(simple_span_passage(HSLM_SPAN, train, speed, modes=1).acceleration))
-        )
-        checks.append(
-            _relative(
-                f"HSLM-A{number} at its resonance n_0 D = {speed * 3.6:.0f} km/h: LIR against "
-                f"the first mode's time integration",
-                lir_acceleration(HSLM_SPAN, train, speed),
-                integrated,
-                "m/s^2",
-                LIR_TOLERANCE,
-            )
-        )
-    return checks, {}
+    return _simplified_checks("LIR", lir_acceleration, LIR_TOLERANCE), {}
 
 
 CLAMPED_PINNED_ROOT = 3.926602312
