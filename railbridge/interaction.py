@@ -9,9 +9,7 @@ constraint (``ObjectConnectorCoordinateVector``),
     z_wheel - phi(x_wheel(t)) . q - r(x_wheel(t)) = 0,
 
 whose row phi holds the modes' vertical displacement at the wheel's position (zero off the
-span) and r the rail's irregularity there (zero so far: the rails are smooth in this module
-for now, the irregularities coupled being the next step); the pre-step function moves the row
-with the wheel
+span) and r the rail's irregularity there; the pre-step function moves the row with the wheel
 (the t it receives is the end of the step). The constraint's force is the contact force, which
 the deck receives through the same row. Index-3 generalized-alpha with modified Newton
 (``shared/EXUDYN_NOTES.md``: the residual always uses the current row, so the iteration
@@ -52,6 +50,7 @@ from .bridge.modal_passage import modal_basis
 from .closed_form import moving_force_deflection
 from .constants import STANDARD_GRAVITY
 from .errors import ParameterError, RailbridgeWarning, SimulationError
+from .irregularities import IrregularitySet
 from .simulation import (
     add_node_sensor,
     add_object_sensor,
@@ -581,6 +580,7 @@ def coupled_crossing(
     gravity: float = STANDARD_GRAVITY,
     time_step: float | None = None,
     time_after: float = 0.0,
+    irregularities: IrregularitySet | None = None,
 ) -> CoupledCrossing:
     """Any registered vehicle, or a whole train of them, crossing a deck on its modes, solved
     together (Exudyn): every car on the deck at the same time in one system.
@@ -590,8 +590,13 @@ def coupled_crossing(
     coupling constraint of the module docstring (the lateral and longitudinal ones stay on
     ground: the deck's lateral motion is not fed back). It enters with its front wheel at
     x = 0 at t = 0 in static equilibrium on the rigid track before the deck (settled there),
-    the deck at rest; the run ends ``time_after`` after its last wheel leaves. Smooth rails:
-    the rail irregularities and notches are not coupled yet.
+    the deck at rest; the run ends ``time_after`` after its last wheel leaves. With
+    ``irregularities``, each wheel reads its rail at its own track position (x along the deck,
+    0 at the first bearing): the vertical irregularity minus its car's notch on that wheel into
+    the coupling's offset, the lateral one into its lateral ground constraint (the rigid-deck
+    run's "wheel" sampling); the car settles at rest on the profile where its wheels start.
+    Where an input has a kink (a wheel entering or leaving the deck, an undulation's start) the
+    contact force jumps, and the multipliers smear the jump over a few steps.
 
     Parameters
     ----------
@@ -610,6 +615,8 @@ def coupled_crossing(
         most 1 ms.
     time_after : float
         [s].
+    irregularities : IrregularitySet, optional
+        Rail undulations and wheel notches; None: smooth rails.
     """
     speed = number("speed", speed, "m/s", "positive")
     eccentricity = number("eccentricity", eccentricity, "m", "any")
@@ -626,6 +633,9 @@ def coupled_crossing(
     front, rear = float(np.max(local_x)), float(np.min(local_x))
     lateral = np.array([eccentricity + w.position[1] for _ in offsets for w in wheels])
     names = [prefix + w.name for prefix in prefixes for w in wheels]
+    rails = [w.rail for _ in offsets for w in wheels]
+    notched = [(car, w.name) for car in range(1, len(offsets) + 1) for w in wheels]
+    heights = np.array([float(w.position[2]) for _ in offsets for w in wheels])
 
     duration = (deck.span_length + front - rear) / speed + time_after
     if time_step is None:
@@ -657,7 +667,7 @@ def coupled_crossing(
     )
     deck_marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=deck_node))
     sensors = {"deck": add_node_sensor(mbs, deck_node, "displacement")}
-    cars, items = [], []
+    cars, items, lateral_items = [], [], []
     for prefix, offset in zip(prefixes, offsets, strict=True):
         built = build_vehicle(
             mbs, car_type, origin=(-offset, 0.0, 0.0), gravity=gravity, prefix=prefix
@@ -666,6 +676,7 @@ def coupled_crossing(
         for wheel in wheels:
             ground = built.wheel_constraints[(wheel.name, "z")]
             mbs.SetObjectParameter(ground, "activeConnector", False)
+            lateral_items.append(built.wheel_constraints[(wheel.name, "y")])
             marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=built.wheel_nodes[wheel.name]))
             # the marker includes the node's reference position: its z goes into the offset
             coupling = mbs.AddObject(
@@ -689,9 +700,30 @@ def coupled_crossing(
         rows = deck.rows(x, lateral)
         for item, row in zip(items, rows, strict=True):
             mbs.SetObjectParameter(item, "scalingMarker0", row[np.newaxis, :])
+        if irregularities is not None:
+            set_inputs(x)
         return True
 
+    by_rail = {
+        rail: np.array([k for k, name in enumerate(rails) if name == rail], dtype=int)
+        for rail in set(rails)
+    }
+
+    def set_inputs(x: np.ndarray) -> None:
+        vertical, side = np.zeros(x.size), np.zeros(x.size)
+        for rail, on in by_rail.items():
+            vertical[on] = irregularities.rail(rail, "vertical", x[on])
+            side[on] = irregularities.rail(rail, "lateral", x[on])
+        if irregularities.notches:
+            for k, (car, wheel) in enumerate(notched):
+                vertical[k] -= irregularities.notch(car, wheel, x[k : k + 1])[0]
+        for k, item in enumerate(items):
+            mbs.SetObjectParameter(item, "offset", [heights[k] + vertical[k]])
+            mbs.SetObjectParameter(lateral_items[k], "offset", float(side[k]))
+
     mbs.Assemble()
+    if irregularities is not None:  # at rest on the rails' profile where the wheels start
+        set_inputs(shift)
     settle(mbs, cars[0])  # every car on the rigid track before the deck (every row zero)
     read = _solve_coupled(
         mbs,

@@ -987,15 +987,21 @@ def moving_mass_ode(beam, mass, speed, modes, samples=20001):
     return _modal_shapes(beam, beam.span_length / 2, modes) @ solution.sol(t)[:modes]
 
 
-def coupled_vehicle_ode(beam, vehicle, speed, modes, samples=4001, offsets=(0.0,)):
+def coupled_vehicle_ode(
+    beam, vehicle, speed, modes, samples=4001, offsets=(0.0,), irregularities=None
+):
     """Any vehicle's linear model (:func:`railbridge.vehicles.linear.linear_vehicle`, numpy, no
     Exudyn) coupled to a simply supported beam's closed-form modes, integrated by ``solve_ivp``
-    (DOP853, rtol 1e-9): the wheels' vertical inputs z_i = phi(x_i(t)) . q (their lateral ones
+    (DOP853, rtol 1e-8): the wheels' vertical inputs z_i = phi(x_i(t)) . q (their lateral ones
     zero), each car M q'' + C q' + K q = C_w w' + K_w w about its static equilibrium, the beam
     loaded by each wheel's contact force Q_0i + f_i (its static load and the dynamic part of
-    the linear model) through -phi(x_i). Cars at ``offsets`` behind the first (a train). The
-    front wheel enters at t = 0. Returns (time, mid-span deflection, the first car's carbody
-    vertical acceleration, the contact forces (n_t, wheels of every car))."""
+    the linear model) through -phi(x_i). Cars at ``offsets`` behind the first (a train). With
+    ``irregularities`` (undulations only), each wheel's inputs add its rail's vertical and
+    lateral irregularity at its position, their rates by central differences. Integrated piece
+    by piece between the kinks of the inputs (a wheel at 0 or L, at an undulation's start or
+    end), so that no step straddles one. The front wheel enters at t = 0. Returns (time,
+    mid-span deflection, the first car's carbody vertical acceleration, the contact forces
+    (n_t, wheels of every car))."""
     from scipy.integrate import solve_ivp
 
     from .vehicles.assembly import static_wheel_loads
@@ -1009,6 +1015,8 @@ def coupled_vehicle_ode(beam, vehicle, speed, modes, samples=4001, offsets=(0.0,
     static = static_wheel_loads(vehicle, gravity=STANDARD_GRAVITY)
     loads = np.array([static[w.name] for w in wheels])
     vertical = np.array([linear.inputs.index((w.name, "z")) for w in wheels])
+    sideways = np.array([linear.inputs.index((w.name, "y")) for w in wheels])
+    rails = [w.rail for w in wheels]
     one = len(linear.dofs)
     n = one * cars
     omega = beam.angular_frequencies(modes)
@@ -1035,6 +1043,19 @@ def coupled_vehicle_ode(beam, vehicle, speed, modes, samples=4001, offsets=(0.0,
         w, dw = np.zeros((cars, inputs)), np.zeros((cars, inputs))
         w[:, vertical] = phi @ b
         dw[:, vertical] = phi @ db + speed * slope @ b
+        if irregularities is not None:
+            step = 1e-7
+            for rail in ("left", "right"):
+                on = np.array([k for k, name in enumerate(rails) if name == rail], dtype=int)
+                if on.size == 0:
+                    continue
+                at = x[:, on]
+                for direction, columns in (("vertical", vertical), ("lateral", sideways)):
+                    value = irregularities.rail(rail, direction, at)
+                    ahead = irregularities.rail(rail, direction, at + step)
+                    behind = irregularities.rail(rail, direction, at - step)
+                    w[:, columns[on]] += value
+                    dw[:, columns[on]] += speed * (ahead - behind) / (2 * step)
         force = (
             -dq @ linear.damping.T
             - q @ linear.stiffness.T
@@ -1050,18 +1071,30 @@ def coupled_vehicle_ode(beam, vehicle, speed, modes, samples=4001, offsets=(0.0,
         return np.concatenate([y[n : 2 * n], ddq, y[2 * n + modes :], ddb])
 
     end = (beam.span_length - shift.min()) / speed
-    solution = solve_ivp(
-        rates,
-        (0.0, end),
-        np.zeros(2 * n + 2 * modes),
-        method="DOP853",
-        rtol=1e-9,
-        atol=1e-12,
-        dense_output=True,
-        max_step=end / 4000,
+    places = [0.0, beam.span_length]
+    if irregularities is not None:
+        for undulation in irregularities.undulations:
+            places += [p for p in (undulation.start, undulation.end) if p is not None]
+    kinks = sorted(
+        {float(t) for p in places for t in ((p - shift.ravel()) / speed) if 0.0 < t < end}
     )
     t = np.linspace(0.0, end, samples)
-    y = solution.sol(t)
+    y = np.zeros((2 * n + 2 * modes, t.size))
+    state, start = np.zeros(2 * n + 2 * modes), 0.0
+    for stop in [*kinks, end]:
+        piece = solve_ivp(
+            rates,
+            (start, stop),
+            state,
+            method="DOP853",
+            rtol=1e-8,
+            atol=1e-12,
+            dense_output=True,
+            max_step=end / 4000,
+        )
+        inside = (t >= start) & (t <= stop)
+        y[:, inside] = piece.sol(t[inside])
+        state, start = piece.y[:, -1], stop
     middle = np.sin(np.arange(1, modes + 1) * math.pi / 2)
     deflection = middle @ y[2 * n : 2 * n + modes]
     evaluated = [parts(ti, yi) for ti, yi in zip(t, y.T, strict=True)]
@@ -1123,6 +1156,80 @@ def _coupled_car_checks() -> list[Check]:
     ]
 
 
+KINK_WINDOW = 0.01
+"""Around a kink of a wheel's input (entering or leaving the deck, an undulation's start) the
+contact force jumps and the multipliers smear the jump over a few steps: the contact forces are
+compared outside 10 ms either side [s] (inside, 8 % of the dynamic range; outside, 1.5 %)."""
+
+
+def coupled_irregular_checks() -> list[Check]:
+    """The paper's car coupled to its beam's vertical modes to 40 Hz over harmonic rails (3 mm
+    vertical on both rails, 2 mm lateral on the left, 5 half waves over 36 m from x = 0), at
+    20 m/s, against its linear model on the closed-form modes by solve_ivp."""
+    from .interaction import SimplySupportedBeam, beam_deck, coupled_crossing
+    from .parameters import Meta
+    from .vehicles.registry import load_vehicle
+
+    rails = IrregularitySet(
+        meta=Meta("harmonic rails", "the verification manual"),
+        undulations=(
+            Undulation("left", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
+            Undulation("right", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
+            Undulation("left", "lateral", 2e-3, 36.0, 5.0, 0.0, 0.0, None),
+        ),
+        notches=(),
+    )
+    bridge, model = _paper_bridge()
+    car = load_vehicle("xia-passenger-car")
+    section, span, speed = bridge.section, bridge.geometry.span_length, 20.0
+    beam = SimplySupportedBeam(
+        span,
+        bridge.material.elastic_modulus,
+        section.vertical_bending_inertia,
+        section.mass_per_length,
+    )
+    time, deflection, acceleration, contact = coupled_vehicle_ode(
+        beam, car, speed, 3, irregularities=rails
+    )
+    deck = beam_deck(model, cutoff_frequency=40.0, families=("vertical bending",))
+    result = coupled_crossing(deck, car, speed, irregularities=rails, time_step=2.5e-4)
+    front = max(w.position[0] for w in car.wheels())
+    keep = np.ones(time.size, dtype=bool)
+    for wheel in car.wheels():
+        for place in (0.0, span):
+            keep &= np.abs(time - (place + front - wheel.position[0]) / speed) > KINK_WINDOW
+    forces = np.array([result.contact_forces[w.name] for w in car.wheels()])
+    ours = np.array([np.interp(time, result.time, row) for row in forces]).T
+    difference = np.where(keep[:, None], np.abs(ours - contact), 0.0)
+    index = np.unravel_index(int(np.argmax(difference)), difference.shape)
+    return [
+        _relative(
+            "the paper's car on harmonic rails, coupled: peak mid-span deflection",
+            float(np.max(-result.deflection(span / 2))),
+            float(np.max(-deflection)),
+            "m",
+            INTERACTION_TOLERANCE,
+        ),
+        _relative(
+            "the paper's car on harmonic rails, coupled: peak carbody vertical acceleration",
+            float(np.max(np.abs(result.body_accelerations["carbody"]))),
+            float(np.max(np.abs(acceleration))),
+            "m/s^2",
+            INTERACTION_TOLERANCE,
+        ),
+        Check(
+            "the paper's car on harmonic rails, coupled: contact forces, of their dynamic "
+            "range, 10 ms away from the inputs' kinks",
+            float(ours[index]),
+            float(contact[index]),
+            "N",
+            float(difference[index] / np.max(np.abs(contact - contact[0]))),
+            COUPLED_CONTACT_TOLERANCE,
+            "of range",
+        ),
+    ]
+
+
 def _interaction_checks() -> tuple[list[Check], dict]:
     from .interaction import SimplySupportedBeam, SprungMass, sprung_mass_crossing
 
@@ -1166,7 +1273,7 @@ def _interaction_checks() -> tuple[list[Check], dict]:
             INTERACTION_TOLERANCE,
         ),
     ]
-    checks += _coupled_car_checks()
+    checks += _coupled_car_checks() + coupled_irregular_checks()
     curves = {
         "railbridge coupled (Exudyn)": (result.position, 1e3 * result.midspan_deflection),
         "solve_ivp": (

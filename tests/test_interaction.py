@@ -269,3 +269,16 @@ def test_a_train_coupled_every_car_on_the_deck_at_once():
     np.testing.assert_allclose(
         [force[0] for force in result.contact_forces.values()], contact[0], rtol=1e-9
     )
+
+
+def test_the_coupled_car_on_irregular_rails_against_its_linear_model():
+    # the manual's checks: the paper's car over harmonic rails (vertical and lateral) coupled to
+    # its FE beam's modes, against its linear model on the closed-form modes by solve_ivp
+    # (deflection and carbody acceleration 0.5 %, contact forces 2.5 % of their dynamic range
+    # away from the inputs' kinks)
+    from railbridge.verification import coupled_irregular_checks
+
+    checks = coupled_irregular_checks()
+    assert len(checks) == 3
+    for check in checks:
+        assert check.passed, (check.name, check.error, check.tolerance)
