@@ -1108,77 +1108,28 @@ COUPLED_CONTACT_TOLERANCE = 0.025
 (tests/test_interaction.py: measured 1.9 %, at the wheels' entry and exit)."""
 
 
-def _coupled_car_checks() -> list[Check]:
-    from .interaction import SimplySupportedBeam, beam_deck, coupled_crossing
-    from .vehicles.registry import load_vehicle
-
-    bridge, model = _paper_bridge()
-    car = load_vehicle("xia-passenger-car")
-    section = bridge.section
-    beam = SimplySupportedBeam(
-        bridge.geometry.span_length,
-        bridge.material.elastic_modulus,
-        section.vertical_bending_inertia,
-        section.mass_per_length,
-    )
-    time, deflection, acceleration, contact = coupled_vehicle_ode(beam, car, 20.0, 6)
-    deck = beam_deck(model, cutoff_frequency=130.0, families=("vertical bending",))
-    result = coupled_crossing(deck, car, 20.0)
-    forces = np.array([result.contact_forces[w.name] for w in car.wheels()])
-    ours = np.array([np.interp(time, result.time, row) for row in forces]).T
-    dynamic = float(np.max(np.abs(contact - contact[0])))
-    index = np.unravel_index(int(np.argmax(np.abs(ours - contact))), ours.shape)
-    return [
-        _relative(
-            "the paper's car, coupled, 20 m/s: peak mid-span deflection (FE modes, Exudyn, vs "
-            "the linear car on closed-form modes, solve_ivp)",
-            float(np.max(-result.deflection(bridge.geometry.span_length / 2))),
-            float(np.max(-deflection)),
-            "m",
-            INTERACTION_TOLERANCE,
-        ),
-        _relative(
-            "the paper's car, coupled, 20 m/s: peak carbody vertical acceleration",
-            float(np.max(np.abs(result.body_accelerations["carbody"]))),
-            float(np.max(np.abs(acceleration))),
-            "m/s^2",
-            INTERACTION_TOLERANCE,
-        ),
-        Check(
-            "the paper's car, coupled, 20 m/s: contact forces, of their dynamic range",
-            float(ours[index]),
-            float(contact[index]),
-            "N",
-            float(np.max(np.abs(ours - contact)) / dynamic),
-            COUPLED_CONTACT_TOLERANCE,
-            "of range",
-        ),
-    ]
-
-
 KINK_WINDOW = 0.01
 """Around a kink of a wheel's input (entering or leaving the deck, an undulation's start) the
 contact force jumps and the multipliers smear the jump over a few steps: the contact forces are
 compared outside 10 ms either side [s] (inside, 8 % of the dynamic range; outside, 1.5 %)."""
 
 
-def coupled_irregular_checks() -> list[Check]:
-    """The paper's car coupled to its beam's vertical modes to 40 Hz over harmonic rails (3 mm
-    vertical on both rails, 2 mm lateral on the left, 5 half waves over 36 m from x = 0), at
-    20 m/s, against its linear model on the closed-form modes by solve_ivp."""
+def _coupled_car_comparison(
+    label: str,
+    *,
+    modes: int,
+    cutoff: float,
+    irregularities: IrregularitySet | None = None,
+    time_step: float | None = None,
+    kink_window: float = 0.0,
+) -> list[Check]:
+    """The paper's car coupled to its FE beam's vertical modes up to ``cutoff`` (Exudyn, at
+    20 m/s) against its linear model on the first ``modes`` closed-form modes by solve_ivp: the
+    peak mid-span deflection, the peak carbody acceleration, and the contact forces of their
+    dynamic range, ``kink_window`` [s] away from the inputs' kinks."""
     from .interaction import SimplySupportedBeam, beam_deck, coupled_crossing
-    from .parameters import Meta
     from .vehicles.registry import load_vehicle
 
-    rails = IrregularitySet(
-        meta=Meta("harmonic rails", "the verification manual"),
-        undulations=(
-            Undulation("left", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
-            Undulation("right", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
-            Undulation("left", "lateral", 2e-3, 36.0, 5.0, 0.0, 0.0, None),
-        ),
-        notches=(),
-    )
     bridge, model = _paper_bridge()
     car = load_vehicle("xia-passenger-car")
     section, span, speed = bridge.section, bridge.geometry.span_length, 20.0
@@ -1189,37 +1140,37 @@ def coupled_irregular_checks() -> list[Check]:
         section.mass_per_length,
     )
     time, deflection, acceleration, contact = coupled_vehicle_ode(
-        beam, car, speed, 3, irregularities=rails
+        beam, car, speed, modes, irregularities=irregularities
     )
-    deck = beam_deck(model, cutoff_frequency=40.0, families=("vertical bending",))
-    result = coupled_crossing(deck, car, speed, irregularities=rails, time_step=2.5e-4)
+    deck = beam_deck(model, cutoff_frequency=cutoff, families=("vertical bending",))
+    result = coupled_crossing(deck, car, speed, irregularities=irregularities, time_step=time_step)
     front = max(w.position[0] for w in car.wheels())
     keep = np.ones(time.size, dtype=bool)
     for wheel in car.wheels():
         for place in (0.0, span):
-            keep &= np.abs(time - (place + front - wheel.position[0]) / speed) > KINK_WINDOW
+            keep &= np.abs(time - (place + front - wheel.position[0]) / speed) > kink_window
     forces = np.array([result.contact_forces[w.name] for w in car.wheels()])
     ours = np.array([np.interp(time, result.time, row) for row in forces]).T
     difference = np.where(keep[:, None], np.abs(ours - contact), 0.0)
     index = np.unravel_index(int(np.argmax(difference)), difference.shape)
+    away = f", {1e3 * kink_window:g} ms away from the inputs' kinks" if kink_window else ""
     return [
         _relative(
-            "the paper's car on harmonic rails, coupled: peak mid-span deflection",
+            f"{label}: peak mid-span deflection",
             float(np.max(-result.deflection(span / 2))),
             float(np.max(-deflection)),
             "m",
             INTERACTION_TOLERANCE,
         ),
         _relative(
-            "the paper's car on harmonic rails, coupled: peak carbody vertical acceleration",
+            f"{label}: peak carbody vertical acceleration",
             float(np.max(np.abs(result.body_accelerations["carbody"]))),
             float(np.max(np.abs(acceleration))),
             "m/s^2",
             INTERACTION_TOLERANCE,
         ),
         Check(
-            "the paper's car on harmonic rails, coupled: contact forces, of their dynamic "
-            "range, 10 ms away from the inputs' kinks",
+            f"{label}: contact forces, of their dynamic range{away}",
             float(ours[index]),
             float(contact[index]),
             "N",
@@ -1228,6 +1179,40 @@ def coupled_irregular_checks() -> list[Check]:
             "of range",
         ),
     ]
+
+
+def _coupled_car_checks() -> list[Check]:
+    return _coupled_car_comparison(
+        "the paper's car, coupled, 20 m/s (FE modes, Exudyn, vs the linear car on closed-form "
+        "modes, solve_ivp)",
+        modes=6,
+        cutoff=130.0,
+    )
+
+
+def coupled_irregular_checks() -> list[Check]:
+    """The paper's car coupled to its beam's vertical modes to 40 Hz over harmonic rails (3 mm
+    vertical on both rails, 2 mm lateral on the left, 5 half waves over 36 m from x = 0), at
+    20 m/s, against its linear model on the closed-form modes by solve_ivp."""
+    from .parameters import Meta
+
+    rails = IrregularitySet(
+        meta=Meta("harmonic rails", "the verification manual"),
+        undulations=(
+            Undulation("left", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
+            Undulation("right", "vertical", 3e-3, 36.0, 5.0, 0.0, 0.0, None),
+            Undulation("left", "lateral", 2e-3, 36.0, 5.0, 0.0, 0.0, None),
+        ),
+        notches=(),
+    )
+    return _coupled_car_comparison(
+        "the paper's car on harmonic rails, coupled",
+        modes=3,
+        cutoff=40.0,
+        irregularities=rails,
+        time_step=2.5e-4,
+        kink_window=KINK_WINDOW,
+    )
 
 
 def _interaction_checks() -> tuple[list[Check], dict]:
