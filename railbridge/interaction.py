@@ -47,6 +47,7 @@ from .arguments import integer, number
 from .bridge.beam import BeamModel
 from .bridge.damping import RayleighDamping
 from .bridge.modal_passage import modal_basis
+from .bridge.simple_span import SimpleSpan
 from .closed_form import moving_force_deflection
 from .constants import STANDARD_GRAVITY
 from .errors import ParameterError, RailbridgeWarning, SimulationError
@@ -65,7 +66,6 @@ from .vehicles.train import Train
 __all__ = [
     "CoupledCrossing",
     "ModalDeck",
-    "SimplySupportedBeam",
     "SprungMass",
     "SprungMassCrossing",
     "beam_deck",
@@ -91,57 +91,6 @@ at 0.9, 1.9 %, and the deflection and acceleration as before."""
 
 STEPS_PER_PERIOD = 100
 """Default steps per period of the highest mode kept and of the vehicle [-]."""
-
-
-@dataclass(frozen=True)
-class SimplySupportedBeam:
-    """A simply supported Euler-Bernoulli beam on its closed-form modes, sin(j pi x / L).
-
-    Parameters
-    ----------
-    span_length : float
-        L [m].
-    elastic_modulus, inertia : float
-        E [N/m^2] and I [m^4] of vertical bending.
-    mass_per_length : float
-        m [kg/m].
-    damping_ratio : float
-        Of every mode [-] (0: undamped, the benchmark's default).
-    """
-
-    span_length: float
-    elastic_modulus: float
-    inertia: float
-    mass_per_length: float
-    damping_ratio: float = 0.0
-
-    def __post_init__(self) -> None:
-        for name, unit in (
-            ("span_length", "m"),
-            ("elastic_modulus", "N/m^2"),
-            ("inertia", "m^4"),
-            ("mass_per_length", "kg/m"),
-        ):
-            number(f"SimplySupportedBeam.{name}", getattr(self, name), unit, "positive")
-        number("SimplySupportedBeam.damping_ratio", self.damping_ratio, "-", "fraction")
-
-    def angular_frequencies(self, modes: int) -> np.ndarray:
-        """omega_j = (j pi / L)^2 sqrt(E I / m) [rad/s], j = 1 ... modes."""
-        j = np.arange(1, modes + 1)
-        stiffness = self.elastic_modulus * self.inertia / self.mass_per_length
-        return (j * math.pi / self.span_length) ** 2 * math.sqrt(stiffness)
-
-    def modal_mass(self) -> float:
-        """m L / 2, the same for every mode [kg]."""
-        return self.mass_per_length * self.span_length / 2.0
-
-    def shapes(self, x: float | np.ndarray, modes: int) -> np.ndarray:
-        """sin(j pi x / L) at x, zero off the span: (..., modes) [-]."""
-        x = np.asarray(x, dtype=float)
-        j = np.arange(1, modes + 1)
-        values = np.sin(np.multiply.outer(x, j) * math.pi / self.span_length)
-        on = (x >= 0.0) & (x <= self.span_length)
-        return np.where(on[..., np.newaxis], values, 0.0)
 
 
 @dataclass(frozen=True)
@@ -237,7 +186,7 @@ class SprungMassCrossing:
 
 
 def sprung_mass_crossing(
-    beam: SimplySupportedBeam,
+    beam: SimpleSpan,
     vehicle: SprungMass,
     speed: float,
     *,
@@ -253,7 +202,8 @@ def sprung_mass_crossing(
 
     Parameters
     ----------
-    beam : SimplySupportedBeam
+    beam : SimpleSpan
+        The beam (:meth:`SimpleSpan.from_stiffness` for E I); its closed-form modes.
     vehicle : SprungMass
     speed : float
         [m/s].
@@ -278,7 +228,7 @@ def sprung_mass_crossing(
     time_step = crossing / steps
     if steps > 10_000_000:
         raise ParameterError(f"time_step gives {steps} steps over the span; at most 1e7 [-]")
-    modal_mass = beam.modal_mass()
+    modal_mass = beam.modal_mass
     masses = np.full(modes, modal_mass)
     stiffness = masses * omega**2
     damping = 2.0 * beam.damping_ratio * omega * masses
@@ -286,30 +236,8 @@ def sprung_mass_crossing(
 
     system = new_system()
     mbs = system.mbs
-    deck = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=modes,
-            referenceCoordinates=[0.0] * modes,
-            initialCoordinates=[0.0] * modes,
-            initialCoordinates_t=[0.0] * modes,
-        )
-    )
-    mbs.AddObject(
-        ObjectGenericODE2(
-            nodeNumbers=[deck],
-            massMatrix=exu.MatrixContainer(np.diag(masses)),
-            stiffnessMatrix=exu.MatrixContainer(np.diag(stiffness)),
-            dampingMatrix=exu.MatrixContainer(np.diag(damping)),
-        )
-    )
-    body = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=1,
-            referenceCoordinates=[0.0],
-            initialCoordinates=[0.0],
-            initialCoordinates_t=[0.0],
-        )
-    )
+    deck = _add_modal_deck(mbs, masses, stiffness, damping)
+    body = _add_node(mbs, 1)
     mbs.AddObject(
         ObjectGenericODE2(
             nodeNumbers=[body],
@@ -317,14 +245,7 @@ def sprung_mass_crossing(
             forceVector=[-weight],
         )
     )
-    wheel = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=1,
-            referenceCoordinates=[0.0],
-            initialCoordinates=[0.0],
-            initialCoordinates_t=[0.0],
-        )
-    )
+    wheel = _add_node(mbs, 1)
     body_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=body, coordinate=0))
     wheel_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=wheel, coordinate=0))
     # force on the body's marker k (z_wheel - z_body - offset) upwards: offset -M g / k leaves
@@ -403,7 +324,7 @@ def sprung_mass_crossing(
                 -weight,
                 speed,
                 beam.span_length,
-                beam.elastic_modulus * beam.inertia,
+                beam.bending_stiffness,
                 beam.mass_per_length,
                 beam.damping_ratio,
                 modes,
@@ -478,13 +399,13 @@ class ModalDeck:
         return np.where(on[:, None], vertical + y[:, None] * twist, 0.0)
 
 
-def closed_form_deck(beam: SimplySupportedBeam, modes: int, nodes: int = 201) -> ModalDeck:
+def closed_form_deck(beam: SimpleSpan, modes: int, nodes: int = 201) -> ModalDeck:
     """The simply supported beam's closed-form modes, sin(j pi x / L), sampled at ``nodes``
     points (their slopes with them, so the Hermite interpolation is of fourth order)."""
     x = np.linspace(0.0, beam.span_length, nodes)
     omega = beam.angular_frequencies(modes)
     j = np.arange(1, modes + 1) * math.pi / beam.span_length
-    masses = np.full(modes, beam.modal_mass())
+    masses = np.full(modes, beam.modal_mass)
     return ModalDeck(
         span_length=beam.span_length,
         omega=omega,
@@ -648,22 +569,8 @@ def coupled_crossing(
 
     system = new_system()
     mbs = system.mbs
-    zeros = [0.0] * modes
-    deck_node = mbs.AddNode(
-        NodeGenericODE2(
-            numberOfODE2Coordinates=modes,
-            referenceCoordinates=zeros,
-            initialCoordinates=zeros,
-            initialCoordinates_t=zeros,
-        )
-    )
-    mbs.AddObject(
-        ObjectGenericODE2(
-            nodeNumbers=[deck_node],
-            massMatrix=exu.MatrixContainer(np.diag(deck.modal_mass)),
-            stiffnessMatrix=exu.MatrixContainer(np.diag(deck.modal_mass * deck.omega**2)),
-            dampingMatrix=exu.MatrixContainer(np.diag(deck.modal_damping)),
-        )
+    deck_node = _add_modal_deck(
+        mbs, deck.modal_mass, deck.modal_mass * deck.omega**2, deck.modal_damping
     )
     deck_marker = mbs.AddMarker(MarkerNodeCoordinates(nodeNumber=deck_node))
     sensors = {"deck": add_node_sensor(mbs, deck_node, "displacement")}
@@ -797,3 +704,32 @@ def _solve_coupled(
         name: read_sensor(mbs, sensor, time_step=time_step, number_of_steps=steps, what=what)[1]
         for name, sensor in sensors.items()
     }
+
+
+def _add_node(mbs: Any, size: int) -> int:
+    """A ``NodeGenericODE2`` of ``size`` coordinates, at zero and at rest."""
+    zeros = [0.0] * size
+    return mbs.AddNode(
+        NodeGenericODE2(
+            numberOfODE2Coordinates=size,
+            referenceCoordinates=zeros,
+            initialCoordinates=zeros,
+            initialCoordinates_t=zeros,
+        )
+    )
+
+
+def _add_modal_deck(
+    mbs: Any, masses: np.ndarray, stiffness: np.ndarray, damping: np.ndarray
+) -> int:
+    """The deck's modal coordinates: one node, its diagonal mass, stiffness and damping."""
+    node = _add_node(mbs, masses.size)
+    mbs.AddObject(
+        ObjectGenericODE2(
+            nodeNumbers=[node],
+            massMatrix=exu.MatrixContainer(np.diag(masses)),
+            stiffnessMatrix=exu.MatrixContainer(np.diag(stiffness)),
+            dampingMatrix=exu.MatrixContainer(np.diag(damping)),
+        )
+    )
+    return node

@@ -1127,16 +1127,15 @@ def _coupled_car_comparison(
     20 m/s) against its linear model on the first ``modes`` closed-form modes by solve_ivp: the
     peak mid-span deflection, the peak carbody acceleration, and the contact forces of their
     dynamic range, ``kink_window`` [s] away from the inputs' kinks."""
-    from .interaction import SimplySupportedBeam, beam_deck, coupled_crossing
+    from .interaction import beam_deck, coupled_crossing
     from .vehicles.registry import load_vehicle
 
     bridge, model = _paper_bridge()
     car = load_vehicle("xia-passenger-car")
     section, span, speed = bridge.section, bridge.geometry.span_length, 20.0
-    beam = SimplySupportedBeam(
+    beam = SimpleSpan.from_stiffness(
         span,
-        bridge.material.elastic_modulus,
-        section.vertical_bending_inertia,
+        bridge.material.elastic_modulus * section.vertical_bending_inertia,
         section.mass_per_length,
     )
     time, deflection, acceleration, contact = coupled_vehicle_ode(
@@ -1216,9 +1215,10 @@ def coupled_irregular_checks() -> list[Check]:
 
 
 def _interaction_checks() -> tuple[list[Check], dict]:
-    from .interaction import SimplySupportedBeam, SprungMass, sprung_mass_crossing
+    from .interaction import SprungMass, sprung_mass_crossing
 
-    beam = SimplySupportedBeam(*INTERACTION_BEAM)
+    length, modulus, inertia, mass = INTERACTION_BEAM
+    beam = SimpleSpan.from_stiffness(length, modulus * inertia, mass)
     vehicle = SprungMass(*INTERACTION_VEHICLE)
     speed, modes = 100 / 3.6, 10
     result = sprung_mass_crossing(beam, vehicle, speed, modes=modes)

@@ -22,8 +22,10 @@ import argparse
 import json
 import sys
 
+from railbridge.arguments import number
+from railbridge.bridge.simple_span import SimpleSpan
 from railbridge.errors import ParameterError
-from railbridge.interaction import SimplySupportedBeam, SprungMass, sprung_mass_crossing
+from railbridge.interaction import SprungMass, sprung_mass_crossing
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -40,9 +42,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true", help="print one JSON object last")
     args = parser.parse_args(argv)
     try:
-        beam = SimplySupportedBeam(
-            args.span, args.elastic_modulus, args.inertia, args.mass_per_length
-        )
+        stiffness = number("--elastic-modulus", args.elastic_modulus, "N/m^2", "positive")
+        stiffness *= number("--inertia", args.inertia, "m^4", "positive")
+        beam = SimpleSpan.from_stiffness(args.span, stiffness, args.mass_per_length)
         vehicle = SprungMass(args.vehicle_mass, args.stiffness, args.damping)
         summary = sprung_mass_crossing(beam, vehicle, args.speed, modes=args.modes).summary()
     except ParameterError as error:

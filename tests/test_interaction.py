@@ -19,18 +19,29 @@ import math
 import numpy as np
 import pytest
 
+from railbridge.bridge.simple_span import SimpleSpan
 from railbridge.constants import STANDARD_GRAVITY
 from railbridge.errors import ParameterError
-from railbridge.interaction import SimplySupportedBeam, SprungMass, sprung_mass_crossing
+from railbridge.interaction import SprungMass, sprung_mass_crossing
 from railbridge.verification import moving_mass_ode, sprung_mass_ode
 
-BEAM = SimplySupportedBeam(25.0, 2.87e9, 2.9, 2303.0)
+BEAM = SimpleSpan.from_stiffness(25.0, 2.87e9 * 2.9, 2303.0)
 VEHICLE = SprungMass(5750.0, 1595e3)
 SPEED = 100 / 3.6
 MODES = 10
 
 TOLERANCE = 0.005
 """The issue's 0.5 % on the peak mid-span deflection and the peak vehicle acceleration."""
+
+
+def paper_beam(bridge):
+    """The paper's deck as a simply supported beam on its closed-form modes."""
+    section = bridge.section
+    return SimpleSpan.from_stiffness(
+        bridge.geometry.span_length,
+        bridge.material.elastic_modulus * section.vertical_bending_inertia,
+        section.mass_per_length,
+    )
 
 
 def oracle_sprung(vehicle, speed, modes=MODES):
@@ -123,7 +134,7 @@ def test_an_undamped_coupled_run_balances_its_energy():
     # (the wheel moves along the slope of the beam at constant speed)
     result = sprung_mass_crossing(BEAM, VEHICLE, SPEED, modes=MODES)
     omega = BEAM.angular_frequencies(MODES)
-    modal_mass = BEAM.modal_mass()
+    modal_mass = BEAM.modal_mass
     weight = VEHICLE.mass * STANDARD_GRAVITY
     x = result.position
     j = np.arange(1, MODES + 1) * math.pi / BEAM.span_length
@@ -158,7 +169,7 @@ def test_contact_unloading_and_a_tensile_contact_force_is_reported():
     heavy = SprungMass(1e5, 1e8)
     with pytest.warns(RailbridgeWarning, match=r"contact force would be tensile .* from t = "):
         lifted = sprung_mass_crossing(
-            SimplySupportedBeam(25.0, 2.87e9, 0.05, 2303.0), heavy, 60.0, modes=6
+            SimpleSpan.from_stiffness(25.0, 2.87e9 * 0.05, 2303.0), heavy, 60.0, modes=6
         )
     assert lifted.unloading()["tensile"] and lifted.unloading()["max_unloading"] > 1.0
 
@@ -181,13 +192,7 @@ def test_the_paper_car_coupled_to_the_fe_beam_against_its_linear_model_on_closed
 
     bridge = load_bridge("box-girder-36m")
     car = load_vehicle("xia-passenger-car")
-    section = bridge.section
-    beam = SimplySupportedBeam(
-        36.0,
-        bridge.material.elastic_modulus,
-        section.vertical_bending_inertia,
-        section.mass_per_length,
-    )
+    beam = paper_beam(bridge)
     time, deflection, acceleration, contact = coupled_vehicle_ode(beam, car, 20.0, 6)
     deck = beam_deck(beam_model(bridge), cutoff_frequency=130.0, families=("vertical bending",))
     assert deck.number_of_modes == 6
@@ -246,13 +251,7 @@ def test_a_train_coupled_every_car_on_the_deck_at_once():
         train,
         composition=dataclasses.replace(train.composition, number_of_units=1, cars_per_unit=2),
     )
-    section = bridge.section
-    beam = SimplySupportedBeam(
-        36.0,
-        bridge.material.elastic_modulus,
-        section.vertical_bending_inertia,
-        section.mass_per_length,
-    )
+    beam = paper_beam(bridge)
     time, deflection, acceleration, contact = coupled_vehicle_ode(
         beam, train.vehicle, 20.0, 3, offsets=two.car_offsets
     )

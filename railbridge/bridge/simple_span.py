@@ -24,6 +24,7 @@ import numpy as np
 
 from ..arguments import integer, number
 from ..axle_trains import AxleTrain
+from ..closed_form import bending_frequency
 from ..codes import en1990_acceleration_frequency
 from ..errors import ParameterError
 from .modal_passage import newmark_recurrence
@@ -72,6 +73,35 @@ class SimpleSpan:
         number("first_frequency", self.first_frequency, "Hz", "positive")
         number("mass_per_length", self.mass_per_length, "kg/m", "positive")
         number("damping_ratio", self.damping_ratio, "-", "fraction")
+
+    @classmethod
+    def from_stiffness(
+        cls,
+        span_length: float,
+        bending_stiffness: float,
+        mass_per_length: float,
+        damping_ratio: float = 0.0,
+    ) -> SimpleSpan:
+        """The span given by E I [N m^2] instead of n_0 (n_0 from
+        :func:`railbridge.closed_form.bending_frequency`)."""
+        first = bending_frequency(1, span_length, bending_stiffness, mass_per_length)
+        return cls(span_length, first, mass_per_length, damping_ratio)
+
+    @property
+    def modal_mass(self) -> float:
+        """m L / 2, the same for every mode of sin(j pi x / L) [kg]."""
+        return self.mass_per_length * self.span_length / 2
+
+    def angular_frequencies(self, count: int) -> np.ndarray:
+        """omega_j = 2 pi j^2 n_0, j = 1 ... count [rad/s]."""
+        return 2 * math.pi * self.frequencies(count)
+
+    def shapes(self, x: float | np.ndarray, count: int) -> np.ndarray:
+        """sin(j pi x / L), j = 1 ... count, at x; zero off the span: (..., count) [-]."""
+        x = np.asarray(x, dtype=float)
+        values = np.sin(np.multiply.outer(x, np.arange(1, count + 1)) * math.pi / self.span_length)
+        on = (x >= 0.0) & (x <= self.span_length)
+        return np.where(on[..., np.newaxis], values, 0.0)
 
     @property
     def bending_stiffness(self) -> float:
@@ -201,8 +231,7 @@ def simple_span_passage(
     # the (step, axle) pairs with the axle on the span (the first enters at t = 0): only they load
     steps, axles = _on_span(train, speed, time, length)
     where = speed * time[steps] - train.positions[axles]
-    modal_mass = span.mass_per_length * length / 2
-    weights = train.loads[axles] / modal_mass
+    weights = train.loads[axles] / span.modal_mass
     # sin(j t), j = 1 ... N, by the recurrence sin((j + 1) t) = 2 cos t sin(j t) - sin((j - 1) t)
     theta = np.pi * where / length
     twice_cosine = 2.0 * np.cos(theta)
@@ -217,7 +246,7 @@ def simple_span_passage(
         damping = float(rayleigh[0]) + float(rayleigh[1]) * omega**2
     # from rest: the first axle enters at t = 0, where its modal loads are zero
     q, _, a = newmark_recurrence(forces, omega, damping, time_step)
-    at = np.sin(np.pi * np.arange(1, count + 1) * x / length)
+    at = span.shapes(x, count)
     displacement = q @ at
     if correction:
         exact = np.bincount(
