@@ -140,22 +140,24 @@ class Passage:
     Parameters
     ----------
     load_model : {"condensed", "wheels"}
-    moving_loads : MovingLoads
+    moving_loads : MovingLoads or None
+        The loads; None for the comparison passage of the other load model
+        (:attr:`ScenarioRun.alternative`), which keeps only its result.
     response : BridgeResponse or ModalResponse or None
-        The deck's full response; None for the comparison passage of the other load model
-        (:attr:`ScenarioRun.alternative`), which keeps only its result: the response of the FE
-        bridge holds three (steps x DOFs) histories, 75 MB on the paper's case.
+        The deck's full response; None for the comparison passage: the response of the FE
+        bridge holds a (steps x DOFs) history, 25 MB on the paper's case.
     result : Result
         The reported histories (:mod:`railbridge.quantities`), envelopes and provenance.
-    deck_acceleration : DeckAcceleration
-        The peak vertical deck acceleration over the span.
+    deck_acceleration : DeckAcceleration or None
+        The peak vertical deck acceleration over the span; None for the comparison passage on
+        the FE or the modal beam (its Table 4 maxima are what is compared).
     """
 
     load_model: str
-    moving_loads: MovingLoads
+    moving_loads: MovingLoads | None
     response: BridgeResponse | ModalResponse | None
     result: Result
-    deck_acceleration: DeckAcceleration
+    deck_acceleration: DeckAcceleration | None
 
 
 @dataclass(frozen=True)
@@ -396,8 +398,10 @@ def _result(
     modes: BeamModes | ImportedModes,
     load_model: str,
     envelopes: bool,
-) -> tuple[Result, DeckAcceleration]:
-    """The reported histories, envelopes and provenance of a passage, and its deck acceleration."""
+    deck_acceleration: bool = True,
+) -> tuple[Result, DeckAcceleration | None]:
+    """The reported histories, envelopes and provenance of a passage, and its deck acceleration
+    (along the span; not with ``deck_acceleration`` False: None, on the FE or the modal beam)."""
     if isinstance(response, ImportedResponse):
         return _imported_result(scenario, train_run, moving, response, load_model)
     if isinstance(response, ChainResponse):
@@ -406,7 +410,9 @@ def _result(
     cutoff = counting_frequency(modes)
     nodes_x = model.node_positions
     n = nodes_x.size
-    parts = [quantity_readings(model, ALL_HISTORIES), Readings.accelerations(model, nodes_x)]
+    parts = [quantity_readings(model, ALL_HISTORIES)]
+    if deck_acceleration:
+        parts.append(Readings.accelerations(model, nodes_x))
     if envelopes:
         parts += [
             Readings.sections(model, nodes_x, components=ENVELOPE_FORCES),
@@ -417,9 +423,14 @@ def _result(
     histories = quantity_histories(
         values[:, :count], ALL_HISTORIES, time_step=response.time_step, acceleration_cutoff=cutoff
     )
+    metadata = _metadata(scenario, train_run, response, load_model, cutoff)
+    metadata["rayleigh"] = {"alpha_1_s": damping.alpha, "beta_s": damping.beta}
+    along: dict[str, np.ndarray] = {"x": nodes_x}
+    if not deck_acceleration:
+        named = _named_result(train_run, moving, response, load_model, histories, along, metadata)
+        return named, None
     unfiltered = values[:, count : count + n]
     counted = low_pass(unfiltered, response.time_step, cutoff)
-    along: dict[str, np.ndarray] = {"x": nodes_x}
     fields = {"vertical acceleration": counted}
     if envelopes:
         forces = values[:, count + n : count + n + len(ENVELOPE_FORCES) * n]
@@ -427,8 +438,6 @@ def _result(
             fields[name] = forces[:, k :: len(ENVELOPE_FORCES)]
         fields["vertical displacement"] = values[:, count + n + len(ENVELOPE_FORCES) * n :]
     deck = _along(along, fields, counted, unfiltered, cutoff)
-    metadata = _metadata(scenario, train_run, response, load_model, cutoff)
-    metadata["rayleigh"] = {"alpha_1_s": damping.alpha, "beta_s": damping.beta}
     return _named_result(train_run, moving, response, load_model, histories, along, metadata), deck
 
 
@@ -614,8 +623,10 @@ def _passage(
         f"{scenario.passage.load_scheme}) ..."
     )
     response = _solve_bridge(scenario, beam, moving, step, damping)
+    # the comparison passage (no response kept) is read for its maxima only: no deck
+    # acceleration along the span either
     result, deck = _result(
-        scenario, train_run, moving, response, damping, modes, load_model, envelopes
+        scenario, train_run, moving, response, damping, modes, load_model, envelopes, keep_response
     )
     return Passage(load_model, moving, response if keep_response else None, result, deck)
 
@@ -786,6 +797,20 @@ def run_scenario(
         modes = beam_modes(beam, NUMBER_OF_BRIDGE_MODES)
         damping = bridge_rayleigh(bridge, modes)
     step = scenario.passage.time_step or bridge_time_step(modes, train_run.time_step)
+    other = "wheels" if load_model == "condensed" else "condensed"
+
+    def comparison(run: TrainRun) -> Passage:
+        note(f"the other load model ({other}) ...")
+        alternative = _passage(scenario, run, beam, modes, damping, step, other, note, False, False)
+        note("  done", timed=True)
+        # its result alone: the loads are the largest part of it (23 MB for the paper's wheels)
+        return dataclasses.replace(alternative, moving_loads=None)
+
+    alternative = None
+    if compare_load_models and not coupled:
+        # first: its temporaries (the other load model's loads, the deck's fields) are freed
+        # before the main passage's response, which the run keeps, is made
+        alternative = comparison(train_run)
     # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
     passage = _passage(
         scenario, train_run, beam, modes, damping, step, load_model, note, envelopes and not coupled
@@ -802,14 +827,8 @@ def run_scenario(
         passage, train_run = coupled_passage, coupling.train_run
         residual = coupling.residuals[-1]
         note(f"  converged in {coupling.iterations} iterations ({residual:.1e})", timed=True)
-    alternative = None
-    if compare_load_models:
-        other = "wheels" if load_model == "condensed" else "condensed"
-        note(f"the other load model ({other}) ...")
-        alternative = _passage(
-            scenario, train_run, beam, modes, damping, step, other, note, False, False
-        )
-        note("  done", timed=True)
+    if compare_load_models and coupled:
+        alternative = comparison(train_run)  # the coupled cars' loads
     carbody = carbody_acceleration(train_run)
     assessment = assess_passage(
         scenario,

@@ -206,31 +206,30 @@ def passage_loads(
     times = np.arange(int(np.ceil(duration / time_step)) + 1) * time_step
     head = start + speed * times
     window = max(1, round(time_step / train_run.time_step))
-    columns, positions = [], []
+    n_points = points.x.size
+    # filled car by car, column by column: no (steps x loads) temporaries beside the result
+    loads = np.zeros((times.size, train.number_of_cars * n_points, len(CONDENSED_LOADS)))
+    position = np.empty((times.size, train.number_of_cars * n_points))
     for car in range(1, train.number_of_cars + 1):
         run = train_run.car_run(car)
         at = train_run.car_position(car, head)
-        history = _smoothed(
-            car_loads(train.vehicle, run.vertical_force, run.lateral_force, load_model), window
-        )
-        loads = np.zeros((times.size, *history.shape[1:]))
-        for point in range(history.shape[1]):
+        history = car_loads(train.vehicle, run.vertical_force, run.lateral_force, load_model)
+        first = (car - 1) * n_points
+        for point in range(n_points):
             for component in range(history.shape[2]):
                 column = history[:, point, component]
                 if np.any(column):
-                    loads[:, point, component] = np.interp(
-                        at, run.position, column, left=0.0, right=0.0
+                    loads[:, first + point, component] = np.interp(
+                        at, run.position, _smoothed(column, window), left=0.0, right=0.0
                     )
-        columns.append(loads)
-        positions.append(at[:, None] + points.x[None, :])
-    position = np.concatenate(positions, axis=1)
+        position[:, first : first + n_points] = at[:, None] + points.x[None, :]
     # a load only acts while on the span; outside its car's run it is zero by construction
     return MovingLoads(
         time=times,
         position=position,
         eccentricity=np.tile(track_eccentricity + points.y, train.number_of_cars),
         height=np.full(position.shape[1], load_height),
-        loads=np.concatenate(columns, axis=1),
+        loads=loads,
     )
 
 

@@ -1,4 +1,5 @@
-"""Signal processing of time histories (pure numpy/scipy): dominant frequency, low-pass filter."""
+"""Signal processing of time histories (numpy, LAPACK through scipy.linalg): dominant frequency,
+low-pass filter."""
 
 from __future__ import annotations
 
@@ -6,7 +7,13 @@ import numpy as np
 
 from .errors import ParameterError
 
-__all__ = ["dominant_frequency", "low_pass"]
+__all__ = [
+    "butterworth_sections",
+    "dominant_frequency",
+    "low_pass",
+    "recursive_filter",
+    "zero_phase",
+]
 
 ZERO_PADDING = 8
 """The FFT is taken over this many times the signal's length, to locate the peak finely."""
@@ -53,6 +60,138 @@ def dominant_frequency(
 LOW_PASS_ORDER = 4
 """Order of the Butterworth low-pass filter (applied forwards and backwards: zero phase)."""
 
+PAD_TAPS = 3
+"""The ends are extended by this many times the filter's taps (2 per section and one), as
+``scipy.signal.sosfiltfilt`` does by default."""
+
+
+def butterworth_sections(
+    order: int, cutoff_frequency: float, sampling_frequency: float
+) -> np.ndarray:
+    """A digital Butterworth low-pass filter as second-order sections (the analog prototype's
+    poles, the cutoff prewarped, the bilinear transform: Oppenheim and Schafer, Discrete-Time
+    Signal Processing, 3rd ed., 2010, 7.2-7.3), each section of unit gain at 0 Hz.
+
+    Parameters
+    ----------
+    order : int
+        Filter order, even [-].
+    cutoff_frequency : float
+        3 dB frequency of the filter (one pass) [Hz], below the Nyquist frequency.
+    sampling_frequency : float
+        [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        (order / 2, 6): each row b0 b1 b2 a0 a1 a2 (``scipy.signal.butter(..., output="sos")``'s
+        layout and filter, its gain spread over the sections).
+    """
+    if order < 2 or order % 2:
+        raise ParameterError(f"order must be an even integer >= 2 [-], got {order}")
+    nyquist = 0.5 * sampling_frequency
+    if not 0.0 < cutoff_frequency < nyquist:
+        raise ParameterError(
+            f"cutoff_frequency must be in (0, {nyquist:g}) [Hz] (the Nyquist frequency), got "
+            f"{cutoff_frequency}"
+        )
+    warped = 2.0 * sampling_frequency * np.tan(np.pi * cutoff_frequency / sampling_frequency)
+    sections = np.empty((order // 2, 6))
+    for k in range(order // 2):
+        analog = warped * np.exp(1j * np.pi * (2 * k + order + 1) / (2 * order))
+        pole = (2.0 * sampling_frequency + analog) / (2.0 * sampling_frequency - analog)
+        a = np.array([1.0, -2.0 * pole.real, abs(pole) ** 2])
+        sections[k] = [*(a.sum() / 4.0 * np.array([1.0, 2.0, 1.0])), *a]  # zeros at z = -1
+    return sections
+
+
+def _section_state(section: np.ndarray) -> np.ndarray:
+    """The transposed direct form's state of a second-order section in the steady state of a
+    unit input (``scipy.signal.lfilter_zi``'s)."""
+    b, a = section[:3], section[3:]
+    return np.linalg.solve(np.array([[1.0 + a[1], -1.0], [a[2], 1.0]]), b[1:] - a[1:] * b[0])
+
+
+def recursive_filter(
+    numerator: np.ndarray,
+    denominator: np.ndarray,
+    values: np.ndarray,
+    state: np.ndarray | None = None,
+) -> np.ndarray:
+    """A linear recursive (IIR) filter along axis 0 (``scipy.signal.lfilter``'s, a0 = 1): the
+    numerator in numpy, the denominator's recursion as LAPACK's banded triangular solve (dtbtrs:
+    forward substitution, no pivoting, in C).
+
+    Parameters
+    ----------
+    numerator, denominator : numpy.ndarray
+        b and a, a[0] = 1, len(b) <= len(a).
+    values : numpy.ndarray
+        (n,) or (n, m) input.
+    state : numpy.ndarray, optional
+        (len(a) - 1,) or (len(a) - 1, m) the transposed direct form's initial state
+        (``lfilter``'s ``zi``); zero (from rest) by default.
+    """
+    from scipy.linalg.lapack import dtbtrs
+
+    b = np.asarray(numerator, dtype=float)
+    a = np.asarray(denominator, dtype=float)
+    if a.ndim != 1 or a[0] != 1.0 or b.ndim != 1 or b.size > a.size:
+        raise ParameterError(
+            f"denominator must start with 1 and be at least as long as the numerator, got "
+            f"b = {b}, a = {a}"
+        )
+    x = np.asarray(values, dtype=float)
+    columns = x.reshape(x.shape[0], -1)
+    n, order = columns.shape[0], a.size - 1
+    forcing = b[0] * columns
+    for k in range(1, min(b.size, n)):
+        forcing[k:] += b[k] * columns[:-k]
+    if state is not None:
+        initial = np.asarray(state, dtype=float).reshape(order, -1)[: min(order, n)]
+        forcing[: initial.shape[0]] += initial
+    band = np.zeros((order + 1, n))
+    for k in range(order + 1):
+        band[k, : n - k] = a[k]
+    out, info = dtbtrs(band, forcing, uplo="L")
+    if info != 0:  # pragma: no cover - a unit diagonal is never singular
+        raise ParameterError(f"the filter's recursion failed (LAPACK dtbtrs info {info})")
+    return out.reshape(x.shape)
+
+
+def zero_phase(sections: np.ndarray, signal: np.ndarray) -> np.ndarray:
+    """A filter of second-order sections forwards and backwards along axis 0 (zero phase,
+    the gain squared), the ends extended by even reflection over ``PAD_TAPS`` times the taps,
+    each pass from the steady state of its first sample (``scipy.signal.sosfiltfilt``'s method,
+    with ``padtype="even"``; the test compares the two to round-off).
+
+    Parameters
+    ----------
+    sections : numpy.ndarray
+        (n_sections, 6) b0 b1 b2 a0 a1 a2, a0 = 1, every b2 and a2 non-zero.
+    signal : numpy.ndarray
+        Uniformly sampled signal(s), time along axis 0, longer than the extension.
+    """
+    values = np.asarray(signal, dtype=float)
+    shape = values.shape
+    columns = values.reshape(shape[0], -1)
+    pad = PAD_TAPS * (2 * sections.shape[0] + 1)
+    if shape[0] <= pad:
+        raise ParameterError(
+            f"signal must have more than {pad} samples along axis 0 to be filtered, got {shape[0]}"
+        )
+    extended = np.concatenate([columns[pad:0:-1], columns, columns[-2 : -pad - 2 : -1]], axis=0)
+    states = [_section_state(section) for section in sections]
+    gains = np.cumprod([1.0] + [s[:3].sum() / s[3:].sum() for s in sections[:-1]])
+    for _ in ("forwards", "backwards"):
+        first = extended[0]
+        for section, state, gain in zip(sections, states, gains, strict=True):
+            extended = recursive_filter(
+                section[:3], section[3:], extended, gain * state[:, None] * first
+            )
+        extended = extended[::-1]
+    return extended[pad:-pad].reshape(shape)
+
 
 def low_pass(signal: np.ndarray, time_step: float, cutoff_frequency: float) -> np.ndarray:
     """Zero-phase Butterworth low-pass filter along the first axis.
@@ -74,9 +213,12 @@ def low_pass(signal: np.ndarray, time_step: float, cutoff_frequency: float) -> n
     rest, and an odd extension (scipy's default) would turn a last sample's numerical noise (the
     period-2 oscillation of a Newmark solution's stiffest modes) into a step, and the step into
     a spurious transient at the end of the filtered record.
-    """
-    from scipy.signal import butter, sosfiltfilt
 
+    The filter is ``scipy.signal.butter`` and ``sosfiltfilt``'s (:func:`butterworth_sections`,
+    :func:`zero_phase`; the tests compare them to round-off), written here because importing
+    ``scipy.signal`` (scipy 1.17) takes a second and 43 MB, a sixth of a ``railbridge run``'s
+    time and memory, for these two functions.
+    """
     values = np.asarray(signal, dtype=float)
     if not time_step > 0:
         raise ParameterError(f"time_step must be > 0 [s], got {time_step}")
@@ -88,5 +230,4 @@ def low_pass(signal: np.ndarray, time_step: float, cutoff_frequency: float) -> n
     design = cutoff_frequency / (np.sqrt(2.0) - 1.0) ** (1.0 / (2 * LOW_PASS_ORDER))
     if design >= nyquist:
         return values.copy()
-    sections = butter(LOW_PASS_ORDER, design, fs=1.0 / time_step, output="sos")
-    return sosfiltfilt(sections, values, axis=0, padtype="even")
+    return zero_phase(butterworth_sections(LOW_PASS_ORDER, design, 1.0 / time_step), values)

@@ -24,7 +24,8 @@ Two integrators of the modal equations, the same Newmark scheme (average acceler
 (``integrator="recurrence"``, the default): with a constant step each decoupled modal equation
 q'' + c q' + omega^2 q = f under Newmark is a linear time-invariant recurrence of second order
 from f to q (its coefficients from Newmark's update, :func:`newmark_filter`), run by
-:func:`scipy.signal.lfilter`, mode by mode, in microseconds instead of Exudyn's per-step cost;
+:func:`railbridge.signals.recursive_filter` (LAPACK's banded triangular solve), mode by mode, in
+microseconds instead of Exudyn's per-step cost;
 the two agree to round-off (tests/test_modal_recurrence.py). Exudyn's system stays the one the
 coupled vehicle-bridge models build on.
 """
@@ -44,6 +45,7 @@ from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
 from ..arguments import choice, number
 from ..errors import ParameterError
+from ..signals import recursive_filter
 from ..simulation import (
     add_node_sensor,
     new_system,
@@ -226,7 +228,7 @@ class ModalResponse:
             values += self.accelerations @ (inertia @ shapes).T
         if self.static_correction:
             values += self.element_loads.products(stiffness @ self.basis.residual_flexibility)
-        return values + readings.load_terms(self.element_loads)
+        return readings.load_terms(self.element_loads, out=values)
 
     def _field(self, kind: str) -> np.ndarray:
         shapes = self.basis.modes.shapes
@@ -386,8 +388,6 @@ def newmark_recurrence(
 ) -> list[np.ndarray]:
     """q, q', q'' of the modal equations by Newmark's recurrence, from rest in the static state
     of the first loads (as :func:`exudyn_newmark`); q'' from the equation of motion."""
-    from scipy.signal import lfilter  # here: scipy.signal takes 0.8 s to import
-
     static = modal_loads[0] / omega**2
     for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
     # the motion about the static state starts at zero: filters from rest, mode by mode
@@ -395,8 +395,8 @@ def newmark_recurrence(
     q = np.empty_like(change)
     v = np.empty_like(change)
     for mode in range(omega.size):
-        q[mode] = lfilter(for_q[mode], denominator[mode], change[mode])
-        v[mode] = lfilter(for_v[mode], denominator[mode], change[mode])
+        q[mode] = recursive_filter(for_q[mode], denominator[mode], change[mode])
+        v[mode] = recursive_filter(for_v[mode], denominator[mode], change[mode])
     q = q.T + static
     v = np.ascontiguousarray(v.T)
     a = modal_loads - damping * v - omega**2 * q
@@ -503,6 +503,7 @@ def solve_modal_passage(
     )
     if integrator == "recurrence":
         metadata["integrator"] = (
-            "Newmark average acceleration, its exact recurrence per mode (scipy.signal.lfilter)"
+            "Newmark average acceleration, its exact recurrence per mode (a recursive filter, "
+            "LAPACK dtbtrs)"
         )
     return dataclasses.replace(response, metadata=metadata)

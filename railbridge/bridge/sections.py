@@ -403,19 +403,28 @@ class Readings:
         constant = np.where(self._forces, -(self.mass @ weight), 0.0)
         return self.stiffness, velocity, acceleration, constant
 
-    def load_terms(self, loads: ElementLoads | None) -> np.ndarray:
+    def load_terms(self, loads: ElementLoads | None, out: np.ndarray | None = None) -> np.ndarray:
         """(n_t, n_readings) the moving loads' share: - p . (element load vector) of every load
-        on a reading's element (a zero row without loads)."""
+        on a reading's element (a zero row without loads).
+
+        With ``out`` (a C-contiguous (n_t, n_readings) array), the share is added into it and
+        ``out`` returned: no (n_t, n_readings) temporary (26 MB for the paper's run)."""
+        n_r = len(self)
+        if out is not None and (
+            out.shape != (loads.number_of_times if loads is not None else out.shape[0], n_r)
+            or not out.flags.c_contiguous
+        ):
+            raise ParameterError(f"out must be a C-contiguous (n_t, {n_r}) array, got {out.shape}")
         if loads is None:
-            return np.zeros((1, len(self)))
-        n_t, n_r = loads.number_of_times, len(self)
+            return np.zeros((1, n_r)) if out is None else out
+        n_t = loads.number_of_times
         terms = [
             (r, e, p)
             for r, e, p in self.terms
             if loads.scheme == "consistent" or self.loads_always[r]
         ]
         if not terms:
-            return np.zeros((n_t, n_r))
+            return np.zeros((n_t, n_r)) if out is None else out
         readings = np.array([r for r, _, _ in terms])
         rows = np.array([p for _, _, p in terms])
         by_element: list[list[int]] = [[] for _ in range(self.model.number_of_elements)]
@@ -433,8 +442,14 @@ class Readings:
             valid = index >= 0
             safe = np.where(valid, index, 0)
             contribution = np.einsum("tkj,tj->tk", rows[safe], loads.values[pairs])
-            flat.append((loads.steps[pairs, np.newaxis] * n_r + readings[safe])[valid])
+            where = (loads.steps[pairs, np.newaxis] * n_r + readings[safe])[valid]
+            if out is not None:
+                np.add.at(out.reshape(-1), where, -contribution[valid])
+                continue
+            flat.append(where)
             weights.append(-contribution[valid])
+        if out is not None:
+            return out
         if not flat:
             return np.zeros((n_t, n_r))
         return np.bincount(
@@ -516,8 +531,7 @@ def read(
             v, a = rates.of_readings(u @ inertia[block].T, inertia[block])
             values[:, block] += a + np.where(forces[block], alpha, 0.0) * v
         values += constant
-        values += _load_terms(readings, element_loads, moving_loads, scheme, u.shape[0])
-        return values
+        return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
     values += constant
     if velocity is not None and damping is not None:
         values += _check_history("velocity", velocity, model, "m/s, rad/s") @ viscous.T
@@ -526,30 +540,29 @@ def read(
         values += a @ inertia.T
     elif np.any(kinds == "acceleration"):
         raise ParameterError("acceleration readings need the acceleration history")
-    values += _load_terms(readings, element_loads, moving_loads, scheme, u.shape[0])
-    return values
+    return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
 
 
-def _load_terms(
+def _add_load_terms(
+    values: np.ndarray,
     readings: Readings,
     element_loads: ElementLoads | None,
     moving_loads: MovingLoads | None,
     scheme: LoadScheme,
-    number_of_times: int,
-) -> np.ndarray | float:
-    """The moving loads' share of the readings (0.0 without loads)."""
+) -> np.ndarray:
+    """``values`` with the moving loads' share of the readings added (in place)."""
     model = readings.model
     if element_loads is None and moving_loads is not None:
         choice("scheme", scheme, LOAD_SCHEMES)
         element_loads = ElementLoads.of(model, moving_loads, scheme)
     if element_loads is None:
-        return 0.0
-    if element_loads.number_of_times != number_of_times:
+        return values
+    if element_loads.number_of_times != values.shape[0]:
         raise ParameterError(
-            f"moving_loads must have the n_t = {number_of_times} times of displacement, got "
+            f"moving_loads must have the n_t = {values.shape[0]} times of displacement, got "
             f"{element_loads.number_of_times}"
         )
-    return readings.load_terms(element_loads)
+    return readings.load_terms(element_loads, out=np.ascontiguousarray(values))
 
 
 def quantity_readings(model: BeamModel, quantities: Sequence[Quantity]) -> Readings:

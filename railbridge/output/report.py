@@ -25,7 +25,6 @@ from ..io import atomic_folder, write_json, write_text
 from ..parameters import published_part
 from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
-from .figures import plot_amplification, plot_envelopes, plot_histories, plot_vehicle_run
 
 __all__ = [
     "check_report",
@@ -219,6 +218,9 @@ def format_summary(summary: dict[str, Any]) -> str:
 
 
 def _figures(run: Any, folder: Path) -> list[Path]:
+    # matplotlib (27 MB) only now, after the run: not resident through its passages
+    from .figures import plot_envelopes, plot_histories, plot_vehicle_run
+
     result = run.result
     paper = published_column(run.scenario.meta.reference)
     names = [item.name for item in TABLE4] + ["vertical acceleration midspan"]
@@ -243,6 +245,8 @@ def _figures(run: Any, folder: Path) -> list[Path]:
 
 def _report_files(run: Any, folder: Path, summary: dict[str, Any]) -> list[Path]:
     """``amplification.png`` and ``report.md``."""
+    from .figures import plot_amplification
+
     figure = plot_amplification(
         run.assessment.amplification,
         code_coefficients(run.scenario.bridge.geometry.span_length),

@@ -1,0 +1,117 @@
+"""The filters of railbridge.signals against scipy.signal's (a second implementation).
+
+railbridge.signals writes the recursive filter (the modal recurrence's), the Butterworth design
+and the forward-backward filtering itself (to spare a run the import of scipy.signal: a second
+and 43 MB with scipy 1.17); here scipy.signal's ``lfilter``, ``butter`` and ``sosfiltfilt``
+(``padtype="even"``) are the oracle: the recursion from rest and from a state, the sections'
+frequency response and the filtered signals to round-off, over orders, cutoffs and shapes; the
+closed-form 3 dB point is in tests/test_dominant_frequency.py.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from railbridge.errors import ParameterError
+from railbridge.signals import (
+    LOW_PASS_ORDER,
+    butterworth_sections,
+    low_pass,
+    recursive_filter,
+    zero_phase,
+)
+
+signal = pytest.importorskip("scipy.signal")
+
+
+@pytest.mark.parametrize(
+    ("numerator", "denominator"),
+    [
+        ([1.0], [1.0, -0.9]),
+        ([0.0, 0.3, 0.2], [1.0, -1.8, 0.85]),
+        ([0.5, 0.1], [1.0, 0.2, -0.3, 0.1]),
+    ],
+)
+def test_the_recursive_filter_is_lfilter(numerator, denominator):
+    values = np.random.default_rng(5).standard_normal((500, 3))
+    theirs = signal.lfilter(numerator, denominator, values, axis=0)
+    np.testing.assert_allclose(
+        recursive_filter(numerator, denominator, values), theirs, rtol=0, atol=1e-12
+    )
+    state = np.random.default_rng(6).standard_normal((len(denominator) - 1, 3))
+    theirs, _ = signal.lfilter(numerator, denominator, values, axis=0, zi=state)
+    np.testing.assert_allclose(
+        recursive_filter(numerator, denominator, values, state), theirs, rtol=0, atol=1e-12
+    )
+    np.testing.assert_allclose(
+        recursive_filter(numerator, denominator, values[:, 0]),
+        signal.lfilter(numerator, denominator, values[:, 0]),
+        rtol=0,
+        atol=1e-12,
+    )
+
+
+@pytest.mark.parametrize("order", [2, 4, 6])
+@pytest.mark.parametrize(
+    ("cutoff", "sampling"), [(41.0, 666.7), (5.0, 1000.0), (90.0, 200.0), (30.0, 4000.0)]
+)
+def test_the_sections_are_scipys_butterworth_filter(order, cutoff, sampling):
+    ours = butterworth_sections(order, cutoff, sampling)
+    theirs = signal.butter(order, cutoff, fs=sampling, output="sos")
+    _, h_ours = signal.sosfreqz(ours, worN=1024, fs=sampling)
+    _, h_theirs = signal.sosfreqz(theirs, worN=1024, fs=sampling)
+    np.testing.assert_allclose(h_ours, h_theirs, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(ours[:, 3], 1.0)
+
+
+@pytest.mark.parametrize("shape", [(400,), (3000, 7), (1200, 3, 4)])
+@pytest.mark.parametrize(("cutoff", "sampling"), [(41.0, 666.7), (5.0, 1000.0)])
+def test_zero_phase_is_sosfiltfilt_with_even_extension(shape, cutoff, sampling):
+    values = np.random.default_rng(7).standard_normal(shape).cumsum(axis=0)
+    sections = butterworth_sections(LOW_PASS_ORDER, cutoff, sampling)
+    ours = zero_phase(sections, values)
+    theirs = signal.sosfiltfilt(
+        signal.butter(LOW_PASS_ORDER, cutoff, fs=sampling, output="sos"),
+        values,
+        axis=0,
+        padtype="even",
+    )
+    assert ours.shape == values.shape
+    assert np.max(np.abs(ours - theirs)) <= 1e-11 * np.max(np.abs(theirs))
+
+
+def test_low_pass_is_the_designed_sosfiltfilt():
+    step, cutoff = 1.5e-3, 30.0
+    values = np.random.default_rng(3).standard_normal((2000, 5))
+    design = cutoff / (np.sqrt(2.0) - 1.0) ** (1.0 / (2 * LOW_PASS_ORDER))
+    theirs = signal.sosfiltfilt(
+        signal.butter(LOW_PASS_ORDER, design, fs=1 / step, output="sos"),
+        values,
+        axis=0,
+        padtype="even",
+    )
+    np.testing.assert_allclose(low_pass(values, step, cutoff), theirs, rtol=0, atol=1e-12)
+
+
+def test_bad_filters_are_refused():
+    with pytest.raises(ParameterError, match="denominator"):
+        recursive_filter([1.0, 2.0, 3.0], [1.0, 0.5], np.ones(5))
+    with pytest.raises(ParameterError, match="order"):
+        butterworth_sections(3, 10.0, 100.0)
+    with pytest.raises(ParameterError, match=r"cutoff_frequency.*Nyquist"):
+        butterworth_sections(4, 60.0, 100.0)
+    with pytest.raises(ParameterError, match="samples"):
+        zero_phase(butterworth_sections(4, 10.0, 100.0), np.ones(10))
+
+
+def test_low_pass_does_not_import_scipy_signal():
+    code = (
+        "import sys, numpy as np; from railbridge.signals import low_pass; "
+        "low_pass(np.ones((100, 2)), 1e-3, 30.0); print('scipy.signal' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
