@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .arguments import choice
 from .assessment.assess import Assessment, assess_passage
 from .bridge.beam import BeamModel, beam_model
 from .bridge.chain import ChainResponse, solve_chain_passage
@@ -65,7 +66,7 @@ from .load_models import load_points, passage_loads
 from .quantities import ALL_HISTORIES, TABLE4, DeckAcceleration, units_of
 from .results import Result, file_hash
 from .results import envelopes as envelopes_of
-from .scenario import Scenario, check_interaction
+from .scenario import BRIDGE_MODELS, Scenario, check_interaction
 from .signals import low_pass
 from .vehicles.modes import VehicleModes, vehicle_modes
 from .vehicles.train_run import TrainRun, run_train
@@ -189,7 +190,12 @@ class ScenarioRun:
     alternative : Passage or None
         The passage in the other load model (condensed or wheel by wheel), when asked: its
         result without envelopes, and not its response (memory); from the same car runs as
-        ``passage``.
+        ``passage``, on the comparison's bridge model (``run_scenario``'s
+        ``comparison_bridge_model``).
+    comparison_base : Passage or None
+        When the comparison ran on another bridge model than ``passage``: the scenario's own load
+        model on that bridge model (its result only), which ``alternative`` is compared with;
+        None when the comparison's bridge model is the passage's own.
     uncoupled : Passage or None
         With ``interaction = "coupled"``: the paper's uncoupled passage (its result without the
         envelopes along the span, not its response), beside the coupled one in ``passage``.
@@ -210,6 +216,7 @@ class ScenarioRun:
     passage: Passage
     assessment: Assessment
     alternative: Passage | None = None
+    comparison_base: Passage | None = None
     uncoupled: Passage | None = None
     coupling: Coupling | None = None
     uncoupled_carbody_acceleration: float | None = None
@@ -255,14 +262,16 @@ class ScenarioRun:
 
     def load_model_difference(self) -> dict[str, dict[str, float]]:
         """Each Table 4 maximum in both load models and their relative difference
-        (alternative - scenario's) / |scenario's|."""
+        (alternative - scenario's) / |scenario's|, both on the comparison's bridge model
+        (:attr:`comparison_bridge_model`)."""
         if self.alternative is None:
             return {}
+        base = (self.comparison_base or self.passage).result
         out = {}
         for item in TABLE4:
             if item.name not in self.result.histories:  # not in an imported modes file
                 continue
-            main = self.result.maximum(item.name).value
+            main = base.maximum(item.name).value
             other = self.alternative.result.maximum(item.name).value
             out[item.name] = {
                 self.passage.load_model: main,
@@ -270,6 +279,14 @@ class ScenarioRun:
                 "relative_difference": (other - main) / abs(main) if main else float("nan"),
             }
         return out
+
+    @property
+    def comparison_bridge_model(self) -> str | None:
+        """The bridge model the two load models were compared on (the ``bridge_model`` of the
+        comparison's metadata); None without the comparison."""
+        if self.alternative is None:
+            return None
+        return str(self.alternative.result.metadata["bridge_model"])
 
     def interaction_difference(self) -> dict[str, dict[str, float]]:
         """With the coupled interaction: each Table 4 maximum, the peak deck acceleration and
@@ -737,6 +754,7 @@ def run_scenario(
     *,
     progress: Progress | None = None,
     compare_load_models: bool = False,
+    comparison_bridge_model: str | None = None,
     envelopes: bool = True,
 ) -> ScenarioRun:
     """Run a scenario end to end: the cars, the passage, the results, the assessment.
@@ -751,11 +769,22 @@ def run_scenario(
     compare_load_models : bool
         Also solve the bridge under the other load model (condensed or wheel by wheel), from the
         same car runs, for :meth:`ScenarioRun.load_model_difference`.
+    comparison_bridge_model : {"fe", "modal"} or None
+        The bridge model of that comparison; None: the scenario's own (``passage.bridge_model``).
+        On another one than the scenario's, both load models run on it (the scenario's own
+        again, :attr:`ScenarioRun.comparison_base`), so that their difference is the load
+        model's alone. ``"modal"`` beside an FE run: the beam's modes to the cutoff with the
+        static correction (on the paper's three scenarios, every maximum of both load models
+        within 0.11 % of the FE bridge's peak, the relative differences within 0.1 percentage
+        points: tests/test_load_model_comparison.py), in a fifth of the FE passage's time. An
+        imported deck runs on its modes whatever the choice.
     envelopes : bool
         Compute the envelopes of the section forces and the deflection along the span (the
         deck acceleration's is always computed: its peak is checked); studies leave them out.
     """
     note = _Notes(progress)
+    if comparison_bridge_model is not None:
+        choice("comparison_bridge_model", comparison_bridge_model, BRIDGE_MODELS)
     _check_time_step(scenario)
     check_interaction(
         scenario.passage, scenario.vehicle_run, where=f"scenario {scenario.meta.name!r}"
@@ -798,19 +827,31 @@ def run_scenario(
         damping = bridge_rayleigh(bridge, modes)
     step = scenario.passage.time_step or bridge_time_step(modes, train_run.time_step)
     other = "wheels" if load_model == "condensed" else "condensed"
+    compared_on = comparison_bridge_model or scenario.passage.bridge_model
+    comparison_scenario = dataclasses.replace(
+        scenario, passage=dataclasses.replace(scenario.passage, bridge_model=compared_on)
+    )
+    # the scenario's own load model again when the comparison's bridge model is another one
+    # (a deck of imported modes runs on them in either; a chain of beam decks does not)
+    rerun = compared_on != scenario.passage.bridge_model and (
+        beam is not None or chain_fe(scenario) or chain_fe(comparison_scenario)
+    )
 
-    def comparison(run: TrainRun) -> Passage:
-        note(f"the other load model ({other}) ...")
-        alternative = _passage(scenario, run, beam, modes, damping, step, other, note, False, False)
+    def comparison(run: TrainRun, model: str) -> Passage:
+        note(f"the {'other ' if model == other else ''}load model ({model}, {compared_on}) ...")
+        passage = _passage(
+            comparison_scenario, run, beam, modes, damping, step, model, note, False, False
+        )
         note("  done", timed=True)
         # its result alone: the loads are the largest part of it (23 MB for the paper's wheels)
-        return dataclasses.replace(alternative, moving_loads=None)
+        return dataclasses.replace(passage, moving_loads=None)
 
-    alternative = None
+    alternative = comparison_base = None
     if compare_load_models and not coupled:
         # first: its temporaries (the other load model's loads, the deck's fields) are freed
         # before the main passage's response, which the run keeps, is made
-        alternative = comparison(train_run)
+        alternative = comparison(train_run, other)
+        comparison_base = comparison(train_run, load_model) if rerun else None
     # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
     passage = _passage(
         scenario, train_run, beam, modes, damping, step, load_model, note, envelopes and not coupled
@@ -827,8 +868,9 @@ def run_scenario(
         passage, train_run = coupled_passage, coupling.train_run
         residual = coupling.residuals[-1]
         note(f"  converged in {coupling.iterations} iterations ({residual:.1e})", timed=True)
-    if compare_load_models and coupled:
-        alternative = comparison(train_run)  # the coupled cars' loads
+    if compare_load_models and coupled:  # the coupled cars' loads
+        alternative = comparison(train_run, other)
+        comparison_base = comparison(train_run, load_model) if rerun else None
     carbody = carbody_acceleration(train_run)
     assessment = assess_passage(
         scenario,
@@ -853,6 +895,7 @@ def run_scenario(
         passage=passage,
         assessment=assessment,
         alternative=alternative,
+        comparison_base=comparison_base,
         uncoupled=uncoupled,
         coupling=coupling,
         uncoupled_carbody_acceleration=uncoupled_carbody,

@@ -122,7 +122,9 @@ def _run(args: argparse.Namespace) -> int:
     output = Path(args.output) if args.output else DEFAULT_OUTPUT / scenario.meta.name
     check_output_folder(output)  # before the work, not after it
     logger.info(f"railbridge {__version__}: scenario {scenario.meta.name!r} -> {output}")
-    run = run_scenario(scenario, compare_load_models=not args.no_compare)
+    run = run_scenario(
+        scenario, compare_load_models=not args.no_compare, comparison_bridge_model=args.compare_on
+    )
     summary = write_results(run, output, report=not args.no_report)
     written = [*(() if args.no_report else ("report.md",)), *RESULT_FILES, *summary["figures"]]
     print(format_summary(summary))
@@ -395,6 +397,14 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--output", help="results folder (default results/<scenario name>)")
     run.add_argument(
         "--no-compare", action="store_true", help="skip the bridge solve with the other load model"
+    )
+    run.add_argument(
+        "--compare-on",
+        choices=("modal", "fe"),
+        default="modal",
+        help="bridge model of the load models' comparison (default modal: both load models on "
+        "the modal bridge, a fifth of the FE's time; on the paper's scenarios every compared "
+        "maximum within 0.11 %% of the FE bridge's)",
     )
     run.add_argument(
         "--no-report", action="store_true", help="skip writing report.md and amplification.png"

@@ -77,6 +77,7 @@ def summarise(run: Any) -> dict[str, Any]:
         "reference": run.scenario.meta.reference,
         "table4": rows,
         "load_model_difference": run.load_model_difference(),
+        "load_model_difference_bridge_model": getattr(run, "comparison_bridge_model", None),
         "interaction": _interaction(run),
         "deck_vertical_acceleration_max_m_s2": deck.peak,
         "deck_vertical_acceleration_max_unfiltered_m_s2": deck.peak_unfiltered,
@@ -193,7 +194,11 @@ def format_summary(summary: dict[str, Any]) -> str:
     )
     difference = summary["load_model_difference"]
     if difference:
-        lines.append("load models (each maximum; relative difference of the other from this one):")
+        on = summary.get("load_model_difference_bridge_model")
+        lines.append(
+            f"load models (each maximum{f', on the {on} bridge' if on else ''}; relative "
+            "difference of the other from this one):"
+        )
         for name, values in difference.items():
             others = {k: v for k, v in values.items() if k != "relative_difference"}
             text = ", ".join(f"{k} {v:.4g}" for k, v in others.items())
@@ -365,11 +370,20 @@ def _load_models_section(summary: dict[str, Any]) -> list[str]:
     difference = summary["load_model_difference"]
     if not difference:
         return []
+    model = summary.get("load_model_difference_bridge_model")
     lines = [
         "## The two load models",
         "",
         "The same car runs, their loads condensed at each car's centre of gravity (the "
-        "paper's model) or kept wheel by wheel at the wheels' own positions:",
+        "paper's model) or kept wheel by wheel at the wheels' own positions"
+        + (f", both on the {model} bridge" if model else "")
+        + (
+            " (the beam's modes to the cutoff with the static correction; the run's own "
+            f"results above are on the {summary['metadata'].get('bridge_model')} bridge)"
+            if model == "modal" and summary["metadata"].get("bridge_model") != "modal"
+            else ""
+        )
+        + ":",
         "",
         "| result | condensed | wheels | difference |",
         "|---|---|---|---|",
