@@ -12,6 +12,7 @@ __all__ = [
     "dominant_frequency",
     "low_pass",
     "recursive_filter",
+    "recursive_filter_rows",
     "zero_phase",
 ]
 
@@ -150,13 +151,77 @@ def recursive_filter(
     if state is not None:
         initial = np.asarray(state, dtype=float).reshape(order, -1)[: min(order, n)]
         forcing[: initial.shape[0]] += initial
-    band = np.zeros((order + 1, n))
+    band = np.zeros((order + 1, n), order="F")  # LAPACK's layout: no copy on the way in
     for k in range(order + 1):
         band[k, : n - k] = a[k]
-    out, info = dtbtrs(band, forcing, uplo="L")
+    out, info = dtbtrs(band, np.asfortranarray(forcing), uplo="L")
     if info != 0:  # pragma: no cover - a unit diagonal is never singular
         raise ParameterError(f"the filter's recursion failed (LAPACK dtbtrs info {info})")
     return out.reshape(x.shape)
+
+
+def recursive_filter_rows(
+    numerators: np.ndarray, denominators: np.ndarray, values: np.ndarray
+) -> np.ndarray:
+    """One linear recursive filter a row, from rest, along axis 1: row k of ``values`` through
+    (``numerators[..., k, :]``, ``denominators[k]``), as :func:`recursive_filter` (``lfilter``)
+    row by row, in one banded triangular solve (the rows one after the other, not coupled; one
+    right-hand side a set of numerators): the per-call cost once for all rows (the modal
+    recurrence's 73 modes, its displacements' and velocities' numerators).
+
+    Parameters
+    ----------
+    numerators : numpy.ndarray
+        (m, len(b)), or (r, m, len(b)) for r outputs of the same denominators.
+    denominators : numpy.ndarray
+        (m, len(a)), every a[0] = 1, len(b) <= len(a).
+    values : numpy.ndarray
+        (m, n) input, time along axis 1.
+
+    Returns
+    -------
+    numpy.ndarray
+        (m, n), or (r, m, n).
+    """
+    from scipy.linalg.lapack import dtbtrs
+
+    b = np.asarray(numerators, dtype=float)
+    a = np.asarray(denominators, dtype=float)
+    x = np.asarray(values, dtype=float)
+    single = b.ndim == 2
+    b = b[np.newaxis] if single else b
+    rows, n = x.shape
+    if (
+        a.ndim != 2
+        or b.ndim != 3
+        or a.shape[0] != rows
+        or b.shape[1] != rows
+        or b.shape[2] > a.shape[1]
+        or np.any(a[:, 0] != 1.0)
+    ):
+        raise ParameterError(
+            f"numerators and denominators must be ([r,] {rows}, k) and ({rows}, k) arrays, "
+            f"every denominator starting with 1 and at least as long as its numerator, got "
+            f"{b.shape} and {a.shape}"
+        )
+    order = a.shape[1] - 1
+    # the right-hand sides in LAPACK's (column-major) layout: no copy on the way in
+    forcing = np.empty((b.shape[0], rows, n))
+    for r in range(b.shape[0]):
+        forcing[r] = b[r, :, :1] * x
+        for k in range(1, min(b.shape[2], n)):
+            forcing[r, :, k:] += b[r, :, k : k + 1] * x[:, :-k]
+    band = np.zeros((rows, n, order + 1))
+    for k in range(order + 1):
+        # A(i + k, i) = a_k within a row: none across the end of a row into the next
+        band[:, : n - k, k] = a[:, k : k + 1]
+    out, info = dtbtrs(
+        band.reshape(rows * n, order + 1).T, forcing.reshape(b.shape[0], rows * n).T, uplo="L"
+    )
+    if info != 0:  # pragma: no cover - a unit diagonal is never singular
+        raise ParameterError(f"the filter's recursion failed (LAPACK dtbtrs info {info})")
+    out = out.T.reshape(b.shape[0], rows, n)
+    return out[0] if single else out
 
 
 def zero_phase(sections: np.ndarray, signal: np.ndarray) -> np.ndarray:

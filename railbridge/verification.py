@@ -58,7 +58,9 @@ from .vehicles.train_run import run_train
 __all__ = [
     "SECTIONS",
     "Check",
+    "comparison_checks",
     "en1991_checks",
+    "filter_checks",
     "hslm_b_checks",
     "exact_modal_superposition",
     "Section",
@@ -508,7 +510,7 @@ peak (issue 10's 0.5 %)."""
 
 def _chain_checks() -> tuple[list[Check], dict]:
     scenario = load_scenario("paper-n5")
-    fe = run_scenario(scenario, envelopes=False)
+    fe = run_scenario(scenario, envelopes=False, compare_load_models=True)
     paper = published_column(scenario.meta.reference)
     checks = [
         _relative(
@@ -520,7 +522,16 @@ def _chain_checks() -> tuple[list[Check], dict]:
         )
         for name in ("Z reaction node 1", "Z reaction node 2")
     ]
-    modal = run_scenario(apply(scenario, {"passage.bridge_model": "modal"}), envelopes=False)
+    # the load models compared on the modal bridge (what railbridge run does beside an FE run:
+    # tests/test_load_model_comparison.py) against the same comparison on the FE bridge
+    modal = run_scenario(
+        apply(scenario, {"passage.bridge_model": "modal"}),
+        envelopes=False,
+        compare_load_models=True,
+    )
+    checks += comparison_checks(
+        fe.load_model_difference(), modal.load_model_difference(), fe.result.units
+    )
     curves = {}
     for quantity in TABLE4:
         name = quantity.name
@@ -566,6 +577,105 @@ def _chain_checks() -> tuple[list[Check], dict]:
             )
             checks.append(worst)
     return checks, curves
+
+
+def comparison_checks(
+    reference: dict[str, dict[str, float]],
+    compared: dict[str, dict[str, float]],
+    units: dict[str, str],
+) -> list[Check]:
+    """Every maximum of both load models in ``compared`` against ``reference`` (their
+    :meth:`ScenarioRun.load_model_difference`), relative to the larger of the quantity's two
+    maxima in the reference; ``units`` each quantity's."""
+    checks = []
+    for quantity, row in reference.items():
+        peak = max(abs(row["condensed"]), abs(row["wheels"]))
+        for load_model in ("condensed", "wheels"):
+            measured = compared[quantity][load_model]
+            checks.append(
+                Check(
+                    f"load models compared on the modal bridge against the FE bridge: "
+                    f"{quantity}, {load_model}",
+                    float(measured),
+                    float(row[load_model]),
+                    units[quantity],
+                    float(abs(measured - row[load_model]) / peak),
+                    MODAL_TOLERANCE,
+                    "of peak",
+                )
+            )
+    return checks
+
+
+FILTER_TOLERANCE = 1e-10
+"""railbridge.signals' filters against scipy.signal's (round-off of the two implementations)."""
+
+THREE_DB_TOLERANCE = 0.01
+"""A sine at the low-pass filter's cutoff against 1 / sqrt(2) of its amplitude (the filter's
+ripple over the sampled record)."""
+
+
+def filter_checks() -> tuple[list[Check], dict]:
+    """The deck acceleration's low-pass filter and the modal recurrence's recursive filter
+    against scipy.signal (``butter``, ``sosfiltfilt`` with even extension, ``lfilter``), and the
+    closed-form 3 dB point."""
+    from scipy import signal
+
+    from .signals import LOW_PASS_ORDER, butterworth_sections, low_pass, recursive_filter
+
+    step, cutoff = 1.5e-3, 30.0  # the paper's bridge step, EN 1990's counting frequency
+    design = cutoff / (np.sqrt(2.0) - 1.0) ** (1.0 / (2 * LOW_PASS_ORDER))
+    ours = butterworth_sections(LOW_PASS_ORDER, design, 1.0 / step)
+    theirs = signal.butter(LOW_PASS_ORDER, design, fs=1.0 / step, output="sos")
+    _, h_ours = signal.sosfreqz(ours, worN=2048, fs=1.0 / step)
+    _, h_theirs = signal.sosfreqz(theirs, worN=2048, fs=1.0 / step)
+    error = float(np.max(np.abs(h_ours - h_theirs)))
+    checks = [
+        Check(
+            "Butterworth sections' frequency response against scipy.signal.butter's (2048 "
+            "frequencies to Nyquist)",
+            float(np.max(np.abs(h_ours))),
+            float(np.max(np.abs(h_theirs))),
+            "-",
+            error,
+            FILTER_TOLERANCE,
+            "absolute",
+        )
+    ]
+    values = np.random.default_rng(11).standard_normal((7000, 4)).cumsum(axis=0)
+    filtered = signal.sosfiltfilt(theirs, values, axis=0, padtype="even")
+    checks.append(
+        _of_peak(
+            "low-pass of a random walk (7000 steps, 4 columns) against scipy.signal.sosfiltfilt",
+            low_pass(values, step, cutoff).ravel(),
+            filtered.ravel(),
+            "-",
+            FILTER_TOLERANCE,
+        )
+    )
+    numerator, denominator = [0.0, 0.3, 0.2], [1.0, -1.8, 0.85]  # a lightly damped mode
+    checks.append(
+        _of_peak(
+            "recursive filter (the modal recurrence's) against scipy.signal.lfilter",
+            recursive_filter(numerator, denominator, values[:, 0]),
+            signal.lfilter(numerator, denominator, values[:, 0]),
+            "-",
+            FILTER_TOLERANCE,
+        )
+    )
+    time = np.arange(0.0, 20.0, 1e-3)
+    middle = slice(time.size // 4, 3 * time.size // 4)
+    at_cutoff = low_pass(np.sin(2 * np.pi * cutoff * time), 1e-3, cutoff)
+    checks.append(
+        _relative(
+            "low-pass: a sine at the cutoff keeps 1 / sqrt(2) of its amplitude",
+            float(np.max(np.abs(at_cutoff[middle]))),
+            1.0 / np.sqrt(2.0),
+            "-",
+            THREE_DB_TOLERANCE,
+        )
+    )
+    return checks, {}
 
 
 RECURRENCE_TOLERANCE = 1e-9
@@ -2420,8 +2530,10 @@ SECTIONS: tuple[Section, ...] = (
         "The chain: Table 4 and the second methods",
         "Table 4 of the paper (n = 5, the vertical reactions, which the unknown irregularity "
         "amplitudes hardly change); the modal bridge (modes to 700 Hz and the static correction) "
-        "against the 438-DOF FE bridge on the same loads; the fast car run (variable step, "
-        "symbolic rails) against the 0.25 ms fixed-step run.",
+        "against the 438-DOF FE bridge on the same loads, and the two load models compared on "
+        "it (what railbridge run does beside an FE run) against the same comparison on the FE "
+        "bridge; the fast car run (variable step, symbolic rails) against the 0.25 ms "
+        "fixed-step run.",
         _chain_checks,
         "issue 4: 3 % on the reactions; issue 10: 0.5 % of the peak",
         figure="time [s]|vertical bending moment at mid-span [kN m]",
@@ -2434,6 +2546,17 @@ SECTIONS: tuple[Section, ...] = (
         "Exudyn's Newmark on the same modal system, the paper's n = 5 loads.",
         _recurrence_checks,
         "round-off (1e-9)",
+    ),
+    Section(
+        "The filters against scipy.signal",
+        "scipy.signal's butter, sosfiltfilt (padtype='even') and lfilter, a second "
+        "implementation of railbridge.signals' Butterworth low-pass of the deck acceleration "
+        "(EN 1990 A2.4.4.2.1's counting frequency, 30 Hz at the paper's 1.5 ms step) and of the "
+        "recursive filter of the modal bridge's Newmark recurrence (railbridge writes them to "
+        "spare a run scipy.signal's import); the closed form: a Butterworth filter run forwards "
+        "and backwards is 3 dB down at the cutoff it is designed for.",
+        filter_checks,
+        "round-off of two implementations (1e-10); 1 % on the 3 dB point (the record's ripple)",
     ),
     Section(
         "HSLM-A and the simple span",

@@ -22,6 +22,7 @@ from railbridge.signals import (
     butterworth_sections,
     low_pass,
     recursive_filter,
+    recursive_filter_rows,
     zero_phase,
 )
 
@@ -53,6 +54,28 @@ def test_the_recursive_filter_is_lfilter(numerator, denominator):
         rtol=0,
         atol=1e-12,
     )
+
+
+def test_the_row_filters_are_lfilter_row_by_row():
+    rng = np.random.default_rng(8)
+    rows, n = 5, 400
+    radius, angle = rng.uniform(0.9, 0.999, rows), rng.uniform(0.01, 1.0, rows)
+    denominators = np.column_stack([np.ones(rows), -2 * radius * np.cos(angle), radius**2])
+    numerators = rng.uniform(-0.3, 0.3, (2, rows, 3))
+    values = rng.standard_normal((rows, n))
+    ours = recursive_filter_rows(numerators, denominators, values)
+    assert ours.shape == (2, rows, n)
+    for r in range(2):
+        for k in range(rows):
+            theirs = signal.lfilter(numerators[r, k], denominators[k], values[k])
+            np.testing.assert_allclose(
+                ours[r, k], theirs, rtol=0, atol=1e-11 * np.abs(theirs).max()
+            )
+    np.testing.assert_array_equal(
+        recursive_filter_rows(numerators[1], denominators, values), ours[1]
+    )
+    with pytest.raises(ParameterError, match="numerators and denominators"):
+        recursive_filter_rows(numerators, denominators[:3], values)
 
 
 @pytest.mark.parametrize("order", [2, 4, 6])

@@ -24,8 +24,8 @@ Two integrators of the modal equations, the same Newmark scheme (average acceler
 (``integrator="recurrence"``, the default): with a constant step each decoupled modal equation
 q'' + c q' + omega^2 q = f under Newmark is a linear time-invariant recurrence of second order
 from f to q (its coefficients from Newmark's update, :func:`newmark_filter`), run by
-:func:`railbridge.signals.recursive_filter` (LAPACK's banded triangular solve), mode by mode, in
-microseconds instead of Exudyn's per-step cost;
+:func:`railbridge.signals.recursive_filter_rows` (LAPACK's banded triangular solve, all modes in
+one), in microseconds instead of Exudyn's per-step cost;
 the two agree to round-off (tests/test_modal_recurrence.py). Exudyn's system stays the one the
 coupled vehicle-bridge models build on.
 """
@@ -45,7 +45,7 @@ from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
 from ..arguments import choice, number
 from ..errors import ParameterError
-from ..signals import recursive_filter
+from ..signals import recursive_filter_rows
 from ..simulation import (
     add_node_sensor,
     new_system,
@@ -390,13 +390,9 @@ def newmark_recurrence(
     of the first loads (as :func:`exudyn_newmark`); q'' from the equation of motion."""
     static = modal_loads[0] / omega**2
     for_q, for_v, denominator = newmark_filter(omega, damping, time_step)
-    # the motion about the static state starts at zero: filters from rest, mode by mode
+    # the motion about the static state starts at zero: filters from rest, one a mode
     change = np.ascontiguousarray((modal_loads - modal_loads[0]).T)
-    q = np.empty_like(change)
-    v = np.empty_like(change)
-    for mode in range(omega.size):
-        q[mode] = recursive_filter(for_q[mode], denominator[mode], change[mode])
-        v[mode] = recursive_filter(for_v[mode], denominator[mode], change[mode])
+    q, v = recursive_filter_rows(np.stack([for_q, for_v]), denominator, change)
     q = q.T + static
     v = np.ascontiguousarray(v.T)
     a = modal_loads - damping * v - omega**2 * q
