@@ -415,10 +415,11 @@ def _result(
     modes: BeamModes | ImportedModes,
     load_model: str,
     envelopes: bool,
-    deck_acceleration: bool = True,
+    histories_only: bool = False,
 ) -> tuple[Result, DeckAcceleration | None]:
-    """The reported histories, envelopes and provenance of a passage, and its deck acceleration
-    (along the span; not with ``deck_acceleration`` False: None, on the FE or the modal beam)."""
+    """The reported histories, envelopes and provenance of a passage, and its deck acceleration;
+    with ``histories_only`` (the comparison passage on the FE or the modal beam) the histories
+    alone: no envelopes, and None for the deck acceleration along the span."""
     if isinstance(response, ImportedResponse):
         return _imported_result(scenario, train_run, moving, response, load_model)
     if isinstance(response, ChainResponse):
@@ -428,8 +429,9 @@ def _result(
     nodes_x = model.node_positions
     n = nodes_x.size
     parts = [quantity_readings(model, ALL_HISTORIES)]
-    if deck_acceleration:
+    if not histories_only:
         parts.append(Readings.accelerations(model, nodes_x))
+    envelopes = envelopes and not histories_only
     if envelopes:
         parts += [
             Readings.sections(model, nodes_x, components=ENVELOPE_FORCES),
@@ -443,7 +445,7 @@ def _result(
     metadata = _metadata(scenario, train_run, response, load_model, cutoff)
     metadata["rayleigh"] = {"alpha_1_s": damping.alpha, "beta_s": damping.beta}
     along: dict[str, np.ndarray] = {"x": nodes_x}
-    if not deck_acceleration:
+    if histories_only:
         named = _named_result(train_run, moving, response, load_model, histories, along, metadata)
         return named, None
     unfiltered = values[:, count : count + n]
@@ -640,10 +642,18 @@ def _passage(
         f"{scenario.passage.load_scheme}) ..."
     )
     response = _solve_bridge(scenario, beam, moving, step, damping)
-    # the comparison passage (no response kept) is read for its maxima only: no deck
+    # the comparison passage (no response kept) is read for its histories only: no deck
     # acceleration along the span either
     result, deck = _result(
-        scenario, train_run, moving, response, damping, modes, load_model, envelopes, keep_response
+        scenario,
+        train_run,
+        moving,
+        response,
+        damping,
+        modes,
+        load_model,
+        envelopes,
+        histories_only=not keep_response,
     )
     return Passage(load_model, moving, response if keep_response else None, result, deck)
 
