@@ -142,13 +142,19 @@ def car_loads(
     return loads
 
 
-def _smoothed(values: np.ndarray, window: int) -> np.ndarray:
-    """Moving average over ``window`` samples along the first axis (impulse-preserving)."""
+def moving_average(values: np.ndarray, window: int) -> np.ndarray:
+    """Moving average of a 1-D signal over ``window`` samples (impulse-preserving), the ends
+    extended by their values: ``scipy.ndimage.uniform_filter1d(values, window,
+    mode="nearest")``'s window (samples i - window // 2 ... i + (window - 1) // 2; the tests
+    compare the two to round-off), without importing scipy.ndimage (0.1 s) in every run."""
+    values = np.asarray(values, dtype=float)
     if window <= 1:
         return values
-    from scipy.ndimage import uniform_filter1d  # here: scipy.ndimage takes 0.3 s to import
-
-    return uniform_filter1d(values, size=window, axis=0, mode="nearest")
+    before = window // 2
+    padded = np.concatenate(
+        [np.full(before, values[0]), values, np.full(window - 1 - before, values[-1])]
+    )
+    return np.convolve(padded, np.full(window, 1.0 / window), mode="valid")
 
 
 def passage_window(
@@ -220,7 +226,7 @@ def passage_loads(
                 column = history[:, point, component]
                 if np.any(column):
                     loads[:, first + point, component] = np.interp(
-                        at, run.position, _smoothed(column, window), left=0.0, right=0.0
+                        at, run.position, moving_average(column, window), left=0.0, right=0.0
                     )
         position[:, first : first + n_points] = at[:, None] + points.x[None, :]
     # a load only acts while on the span; outside its car's run it is zero by construction

@@ -1,11 +1,13 @@
-"""The filters of railbridge.signals against scipy.signal's (a second implementation).
+"""The filters of railbridge.signals (and the loads' moving average) against scipy's (a second
+implementation).
 
 railbridge.signals writes the recursive filter (the modal recurrence's), the Butterworth design
 and the forward-backward filtering itself (to spare a run the import of scipy.signal: a second
 and 43 MB with scipy 1.17); here scipy.signal's ``lfilter``, ``butter`` and ``sosfiltfilt``
 (``padtype="even"``) are the oracle: the recursion from rest and from a state, the sections'
 frequency response and the filtered signals to round-off, over orders, cutoffs and shapes; the
-closed-form 3 dB point is in tests/test_dominant_frequency.py.
+closed-form 3 dB point is in tests/test_dominant_frequency.py; scipy.ndimage's
+``uniform_filter1d`` is the oracle of the loads' moving average (railbridge.load_models).
 """
 
 from __future__ import annotations
@@ -120,6 +122,24 @@ def test_low_pass_is_the_designed_sosfiltfilt():
     np.testing.assert_allclose(low_pass(values, step, cutoff), theirs, rtol=0, atol=1e-12)
 
 
+@pytest.mark.parametrize("window", [1, 2, 5, 6, 12])
+def test_the_moving_average_is_scipy_ndimages_uniform_filter(window):
+    """The cars' loads averaged over a bridge step (railbridge.load_models.passage_loads)."""
+    from scipy.ndimage import uniform_filter1d
+
+    from railbridge.load_models import moving_average
+
+    values = np.random.default_rng(window).standard_normal(3001) * 1e5 + 6e4
+    theirs = uniform_filter1d(values, size=window, mode="nearest")
+    ours = moving_average(values, window)
+    assert ours.shape == theirs.shape
+    assert np.max(np.abs(ours - theirs)) <= 1e-13 * np.max(np.abs(theirs))
+    # impulse-preserving: an isolated pulse keeps its sum
+    pulse = np.zeros(100)
+    pulse[50] = 1.0
+    assert moving_average(pulse, window).sum() == pytest.approx(1.0, rel=1e-12)
+
+
 def test_bad_filters_are_refused():
     with pytest.raises(ParameterError, match="denominator"):
         recursive_filter([1.0, 2.0, 3.0], [1.0, 0.5], np.ones(5))
@@ -131,10 +151,15 @@ def test_bad_filters_are_refused():
         zero_phase(butterworth_sections(4, 10.0, 100.0), np.ones(10))
 
 
-def test_low_pass_does_not_import_scipy_signal():
+def test_a_run_imports_neither_scipy_signal_nor_ndimage_nor_optimize():
     code = (
-        "import sys, numpy as np; from railbridge.signals import low_pass; "
-        "low_pass(np.ones((100, 2)), 1e-3, 30.0); print('scipy.signal' in sys.modules)"
+        "import sys, dataclasses; from railbridge.analysis import run_scenario; "
+        "from railbridge.scenario import load_scenario; import railbridge.study.sweep; "
+        "s = load_scenario('paper-n5'); "
+        "s = dataclasses.replace(s, passage=dataclasses.replace(s.passage, bridge_model='modal')); "
+        "run_scenario(s, compare_load_models=True); "
+        "print(sorted(m for m in ('scipy.signal', 'scipy.ndimage', 'scipy.optimize') "
+        "if m in sys.modules))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "False"
+    assert out.stdout.strip().splitlines()[-1] == "[]"

@@ -29,7 +29,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from scipy.optimize import differential_evolution
 
 from ..analysis import deck_modes
 from ..arguments import suggest
@@ -176,6 +175,8 @@ def _explanation(outputs: dict[str, Any], force: str, scenario: Scenario) -> dic
 
 def _differential_evolution_seed(seed: int) -> dict[str, Any]:
     """The seed keyword of this SciPy's differential_evolution (``rng`` since 1.15)."""
+    from scipy.optimize import differential_evolution
+
     if "rng" in inspect.signature(differential_evolution).parameters:
         return {"rng": seed}
     return {"seed": seed}  # pragma: no cover - SciPy < 1.15
@@ -416,6 +417,8 @@ class _Abort(RailbridgeError):
 
 def _search(function: Callable[[np.ndarray], float], bounds: Any, **options: Any) -> Any:
     """:func:`scipy.optimize.differential_evolution`, re-raising our errors as they were."""
+    # here: every sweep's worker imports this package, and scipy.optimize takes 0.13 s
+    from scipy.optimize import differential_evolution
 
     def guarded(x: np.ndarray) -> float:
         try:
