@@ -125,6 +125,9 @@ def _run(args: argparse.Namespace) -> int:
     run = run_scenario(
         scenario, compare_load_models=not args.no_compare, comparison_bridge_model=args.compare_on
     )
+    # the folder is written from the run's results: the deck's full response (25 MB on the
+    # paper's FE bridge) is let go before the figures bring matplotlib in
+    run = dataclasses.replace(run, passage=dataclasses.replace(run.passage, response=None))
     summary = write_results(run, output, report=not args.no_report)
     written = [*(() if args.no_report else ("report.md",)), *RESULT_FILES, *summary["figures"]]
     print(format_summary(summary))
