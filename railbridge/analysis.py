@@ -856,12 +856,16 @@ def run_scenario(
         # its result alone: the loads are the largest part of it (23 MB for the paper's wheels)
         return dataclasses.replace(passage, moving_loads=None)
 
+    def comparisons(run: TrainRun) -> tuple[Passage, Passage | None]:
+        """The other load model's passage, and the scenario's own on the comparison's bridge
+        model when that is another one (``ScenarioRun.alternative``, ``comparison_base``)."""
+        return comparison(run, other), comparison(run, load_model) if rerun else None
+
     alternative = comparison_base = None
     if compare_load_models and not coupled:
         # first: its temporaries (the other load model's loads, the deck's fields) are freed
         # before the main passage's response, which the run keeps, is made
-        alternative = comparison(train_run, other)
-        comparison_base = comparison(train_run, load_model) if rerun else None
+        alternative, comparison_base = comparisons(train_run)
     # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
     passage = _passage(
         scenario, train_run, beam, modes, damping, step, load_model, note, envelopes and not coupled
@@ -879,8 +883,7 @@ def run_scenario(
         residual = coupling.residuals[-1]
         note(f"  converged in {coupling.iterations} iterations ({residual:.1e})", timed=True)
     if compare_load_models and coupled:  # the coupled cars' loads
-        alternative = comparison(train_run, other)
-        comparison_base = comparison(train_run, load_model) if rerun else None
+        alternative, comparison_base = comparisons(train_run)
     carbody = carbody_acceleration(train_run)
     assessment = assess_passage(
         scenario,

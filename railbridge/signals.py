@@ -133,8 +133,6 @@ def recursive_filter(
         (len(a) - 1,) or (len(a) - 1, m) the transposed direct form's initial state
         (``lfilter``'s ``zi``); zero (from rest) by default.
     """
-    from scipy.linalg.lapack import dtbtrs
-
     b = np.asarray(numerator, dtype=float)
     a = np.asarray(denominator, dtype=float)
     if a.ndim != 1 or a[0] != 1.0 or b.ndim != 1 or b.size > a.size:
@@ -151,13 +149,9 @@ def recursive_filter(
     if state is not None:
         initial = np.asarray(state, dtype=float).reshape(order, -1)[: min(order, n)]
         forcing[: initial.shape[0]] += initial
-    band = np.zeros((order + 1, n), order="F")  # LAPACK's layout: no copy on the way in
-    for k in range(order + 1):
-        band[k, : n - k] = a[k]
-    out, info = dtbtrs(band, np.asfortranarray(forcing), uplo="L")
-    if info != 0:  # pragma: no cover - a unit diagonal is never singular
-        raise ParameterError(f"the filter's recursion failed (LAPACK dtbtrs info {info})")
-    return out.reshape(x.shape)
+    # the columns as right-hand sides of one row's recursion
+    out = _recursion(a[np.newaxis], forcing.T[:, np.newaxis])
+    return out[:, 0].T.reshape(x.shape)
 
 
 def recursive_filter_rows(
@@ -183,8 +177,6 @@ def recursive_filter_rows(
     numpy.ndarray
         (m, n), or (r, m, n).
     """
-    from scipy.linalg.lapack import dtbtrs
-
     b = np.asarray(numerators, dtype=float)
     a = np.asarray(denominators, dtype=float)
     x = np.asarray(values, dtype=float)
@@ -204,24 +196,42 @@ def recursive_filter_rows(
             f"every denominator starting with 1 and at least as long as its numerator, got "
             f"{b.shape} and {a.shape}"
         )
-    order = a.shape[1] - 1
-    # the right-hand sides in LAPACK's (column-major) layout: no copy on the way in
     forcing = np.empty((b.shape[0], rows, n))
     for r in range(b.shape[0]):
         forcing[r] = b[r, :, :1] * x
         for k in range(1, min(b.shape[2], n)):
             forcing[r, :, k:] += b[r, :, k : k + 1] * x[:, :-k]
+    out = _recursion(a, forcing)
+    return out[0] if single else out
+
+
+def _recursion(denominators: np.ndarray, forcing: np.ndarray) -> np.ndarray:
+    """y with sum_k a_k y[i - k] = forcing[i] along the last axis, row by row, from rest (the
+    rows not coupled), as one banded lower-triangular solve (LAPACK's dtbtrs: forward
+    substitution, no pivoting, in C).
+
+    Parameters
+    ----------
+    denominators : numpy.ndarray
+        (rows, order + 1) each row's a, a[0] = 1.
+    forcing : numpy.ndarray
+        (r, rows, n): r right-hand sides of the same recursions.
+    """
+    from scipy.linalg.lapack import dtbtrs
+
+    r, rows, n = forcing.shape
+    order = denominators.shape[1] - 1
     band = np.zeros((rows, n, order + 1))
     for k in range(order + 1):
         # A(i + k, i) = a_k within a row: none across the end of a row into the next
-        band[:, : n - k, k] = a[:, k : k + 1]
+        band[:, : n - k, k] = denominators[:, k : k + 1]
+    # both in LAPACK's (column-major) layout as transposed views: no copy on the way in
     out, info = dtbtrs(
-        band.reshape(rows * n, order + 1).T, forcing.reshape(b.shape[0], rows * n).T, uplo="L"
+        band.reshape(rows * n, order + 1).T, forcing.reshape(r, rows * n).T, uplo="L"
     )
     if info != 0:  # pragma: no cover - a unit diagonal is never singular
         raise ParameterError(f"the filter's recursion failed (LAPACK dtbtrs info {info})")
-    out = out.T.reshape(b.shape[0], rows, n)
-    return out[0] if single else out
+    return out.T.reshape(r, rows, n)
 
 
 def zero_phase(sections: np.ndarray, signal: np.ndarray) -> np.ndarray:

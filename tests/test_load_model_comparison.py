@@ -18,6 +18,7 @@ import pytest
 from railbridge.analysis import run_scenario
 from railbridge.errors import ParameterError
 from railbridge.scenario import load_scenario
+from railbridge.verification import comparison_checks
 
 TOLERANCE = 0.005
 
@@ -40,11 +41,12 @@ def test_the_modal_comparison_against_the_fe_one(name):
         np.testing.assert_array_equal(on_modal.result.histories[item], history)
     fe, modal = on_fe.load_model_difference(), on_modal.load_model_difference()
     assert fe.keys() == modal.keys() and len(fe) == 8
-    for quantity, row in fe.items():
-        peak = max(abs(row["condensed"]), abs(row["wheels"]))
-        for load_model in ("condensed", "wheels"):
-            error = abs(modal[quantity][load_model] - row[load_model]) / peak
-            assert error <= TOLERANCE, (quantity, load_model, error)
+    # every maximum of both load models, relative to the larger of the two FE maxima
+    checks = comparison_checks(fe, modal, on_fe.result.units)
+    assert len(checks) == 16
+    for check in checks:
+        assert check.tolerance == TOLERANCE
+        assert check.error <= TOLERANCE, (check.name, check.error)
 
 
 def test_the_comparison_on_the_modal_bridge_is_the_modal_runs():
