@@ -96,11 +96,12 @@ SINGLE_STEP = 1e-3
 """Its step [s]: 2 800 steps over the span and one second after."""
 
 COMMAND = (
-    "import resource, sys; from railbridge.cli import main; code = main(sys.argv[1:]); "
-    "print('peak_rss_kb', resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr); "
-    "sys.exit(code)"
+    "import atexit, resource, sys; atexit.register(lambda: print('peak_rss_kb', "
+    "resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, file=sys.stderr)); "
+    "from railbridge.cli import console; console()"
 )
-"""``railbridge`` as a command in a fresh process that reports its own peak memory."""
+"""``railbridge`` as a command in a fresh process (the console script's own function, which
+reads ``sys.argv``) that reports its own peak memory at exit."""
 
 
 def sweep_throughput(n_scenarios: int, processes: int | None) -> dict[str, Any]:

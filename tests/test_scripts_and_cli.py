@@ -7,11 +7,13 @@ JSON's model numbers those the library computes, so a script cannot print a figu
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-from railbridge.cli import main
+from railbridge.cli import GC_FIRST_THRESHOLD, main
 from railbridge.scenario import load_scenario
 
 
@@ -60,6 +62,29 @@ def test_cli_bad_name_is_a_clear_error(tmp_path, capsys):
 def test_cli_models(capsys):
     assert main(["models"]) == 0
     assert "xia-passenger-car" in capsys.readouterr().out
+
+
+def test_console_exits_with_the_status_and_frozen_objects():
+    """The console script (what ``railbridge`` and ``python -m railbridge.cli`` run): the
+    command's status as the exit code, the collector's threshold it documents, and the objects
+    frozen before the exit (so the interpreter's final collections skip them). In a fresh
+    process: the settings are the process's."""
+    code = (
+        "import gc, sys\n"
+        "from railbridge import cli\n"
+        "sys.argv = ['railbridge', *sys.argv[1:]]\n"
+        "try:\n"
+        "    cli.console()\n"
+        "except SystemExit as end:\n"
+        "    print('END', end.code, gc.get_threshold()[0], gc.get_freeze_count() > 0)\n"
+    )
+    for arguments, status in ((["models"], 0), (["run", "no-such-scenario"], 2)):
+        done = subprocess.run(
+            [sys.executable, "-c", code, *arguments], capture_output=True, text=True, check=True
+        )
+        last = done.stdout.strip().splitlines()[-1].split()
+        expected = ["END", str(status), str(GC_FIRST_THRESHOLD), "True"]
+        assert last == expected, done.stdout + done.stderr
 
 
 def test_contact_forces_script_quick(tmp_path, car, load_script):
