@@ -291,8 +291,12 @@ class Result:
             ["time [s]", "train position [m]"] + [f"{n} [{self.units[n]}]" for n in names]
         )
         columns = [self.time, self.train_position] + [self.histories[n] for n in names]
-        for row in np.column_stack(columns):
-            writer.writerow([f"{v:.9g}" for v in row])
+        # the rows as csv.writer writes them (its "\r\n" ends; plain numbers are not quoted),
+        # one format string a row: a fifth of the time of a writer call per row
+        row = ",".join(["%.9g"] * len(columns))
+        for values in np.column_stack(columns).tolist():
+            buffer.write(row % tuple(values))
+            buffer.write(writer.dialect.lineterminator)
         return buffer.getvalue()
 
     def save(self, folder: str | Path, *, csv_file: bool = True) -> Path:

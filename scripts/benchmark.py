@@ -2,7 +2,8 @@
 
 Not a test: nothing here asserts a speed. Each time is the best of ``--repeat`` runs (the command
 ``railbridge run``: the median), with speed and accuracy side by side, so that a speed-up never
-hides a loss of accuracy.
+hides a loss of accuracy. The package's bytecode is written first (:func:`compile_package`), so
+that every process imports it as from an installation.
 
 - ``single_moving_force``: one constant force (597.1 kN) crossing the paper's bridge at 20 m/s,
   2 800 steps of 1 ms, solved by OpenSeesPy (the same 72 elastic beam-columns, consistent mass,
@@ -42,7 +43,8 @@ hides a loss of accuracy.
 - ``sweep``: sweep throughput (full scenarios per minute, eight cars and the bridge, the study's
   default bridge, pool start-up included) of 12 scenarios on one process and on all cores, and
   the speed-up; ``long_sweep_all_cores_per_minute`` the same for 48 scenarios on all cores (the
-  start-up spread over more of them, as in a study);
+  start-up spread over more of them, as in a study); each the best of ``--repeat`` sweeps,
+  ``wall_times_s`` all of them;
 - ``peak_memory_mb``: the peak resident memory of this process and ``peak_worker_memory_mb`` of
   the largest sweep worker.
 """
@@ -50,6 +52,7 @@ hides a loss of accuracy.
 from __future__ import annotations
 
 import argparse
+import compileall
 import dataclasses
 import importlib.util
 import json
@@ -61,10 +64,12 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+import railbridge
 from railbridge.analysis import bridge_time_step, run_scenario
 from railbridge.bridge import (
     BeamModel,
@@ -104,13 +109,27 @@ COMMAND = (
 reads ``sys.argv``) that reports its own peak memory at exit."""
 
 
-def sweep_throughput(n_scenarios: int, processes: int | None) -> dict[str, Any]:
+def sweep_throughput(n_scenarios: int, processes: int | None, repeat: int) -> dict[str, Any]:
     """Sweep throughput on the paper's bridge and train: full scenarios per minute.
 
     A sweep of ``n_scenarios`` variants of the paper's n = 5 case (n spread over 4 to 12, every
     undulation), into a fresh temporary store, so that every scenario is computed; the pool's
-    start-up is included. The study's default bridge (the modal one).
+    start-up is included. The study's default bridge (the modal one). The best of ``repeat``
+    sweeps, as every time here; ``wall_times_s`` lists them all.
     """
+    walls = [_sweep_wall(n_scenarios, processes) for _ in range(repeat)]
+    wall = min(walls)
+    return {
+        "scenarios": n_scenarios,
+        "processes": default_processes() if processes is None else processes,
+        "wall_time_s": wall,
+        "wall_times_s": walls,
+        "scenarios_per_minute": 60.0 * n_scenarios / wall,
+    }
+
+
+def _sweep_wall(n_scenarios: int, processes: int | None) -> float:
+    """One sweep of :func:`sweep_throughput`, its wall time [s] (every scenario must succeed)."""
     spec = study_spec(
         "paper-n5",
         name="throughput",
@@ -126,13 +145,18 @@ def sweep_throughput(n_scenarios: int, processes: int | None) -> dict[str, Any]:
         started = time.perf_counter()
         table = sweep(spec, output=folder, processes=processes, progress=False)
         wall = time.perf_counter() - started
-    return {
-        "scenarios": n_scenarios,
-        "processes": default_processes() if processes is None else processes,
-        "wall_time_s": wall,
-        "scenarios_per_minute": 60.0 * n_scenarios / wall,
-        "failed": len(table.failed),
-    }
+    if table.failed:
+        raise RuntimeError(f"the throughput sweep failed {len(table.failed)} scenario(s)")
+    return wall
+
+
+def compile_package() -> None:
+    """Write the package's bytecode (``__pycache__``), as an installation does: pip compiles a
+    regular install's modules, and an editable checkout caches them on its first import,
+    unless ``PYTHONDONTWRITEBYTECODE`` is set (as on the machine of these figures, where every
+    process then compiled the package's sources: 0.2 s of each command and sweep worker). Every
+    figure here is of processes that import the package from its bytecode, as a user's do."""
+    compileall.compile_dir(Path(railbridge.__file__).parent, quiet=1)
 
 
 def best_time(function: Callable[[], Any], repeat: int) -> tuple[float, Any]:
@@ -320,12 +344,13 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
     start = -span if quick else -scenario.train.length
     speed, gravity = scenario.conditions.speed, scenario.conditions.gravity
     # the sweeps first: RUSAGE_CHILDREN then holds the workers' peak alone
+    compile_package()
     count = 2 if quick else 12
-    single = sweep_throughput(count, 1)
-    pool = sweep_throughput(count, None)
+    single = sweep_throughput(count, 1, repeat)
+    pool = sweep_throughput(count, None, repeat)
     # a longer sweep on all cores: the workers' start-up (imports, the first scenario's
     # caches) spread over more scenarios, as in a study
-    long = None if quick else sweep_throughput(LONG_SWEEP, None)
+    long = None if quick else sweep_throughput(LONG_SWEEP, None, repeat)
     worker_memory = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
     command_time, command_memory = command_run(repeat)
     car_time, car_run = best_time(
@@ -416,6 +441,11 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
             "long_sweep_all_cores_per_minute": None
             if long is None
             else long["scenarios_per_minute"],
+            "wall_times_s": {
+                "one_process": single["wall_times_s"],
+                "all_cores": pool["wall_times_s"],
+                "long_sweep_all_cores": None if long is None else long["wall_times_s"],
+            },
         },
         "single_moving_force": None if quick else single_moving_force(scenario, repeat),
         "hslm_check": hslm_check(quick),

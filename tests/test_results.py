@@ -6,6 +6,7 @@ Oracle: histories made here of known shape (a sine whose extreme, time and posit
 from __future__ import annotations
 
 import csv
+import io
 
 import numpy as np
 import pytest
@@ -54,6 +55,17 @@ def test_csv_has_units_and_all_rows(result, tmp_path):
     assert rows[0] == ["time [s]", "train position [m]", "moment [N m]", "force [N]"]
     assert len(rows) == 1 + result.time.size
     np.testing.assert_allclose(float(rows[-1][3]), result.histories["force"][-1])
+    # every value read back to its nine significant digits
+    table = np.array(rows[1:], dtype=float)
+    columns = [result.time, result.train_position, *result.histories.values()]
+    np.testing.assert_allclose(table, np.column_stack(columns), rtol=5e-9, atol=0.0)
+    # the text csv.writer itself writes of the same numbers, row by row
+    expected = io.StringIO()
+    writer = csv.writer(expected)
+    writer.writerow(rows[0])
+    for values in np.column_stack(columns):
+        writer.writerow([f"{v:.9g}" for v in values])
+    assert result.csv_text() == expected.getvalue()
 
 
 def test_bad_history_shape_and_missing_files(tmp_path):
