@@ -85,3 +85,38 @@ def test_rotary_inertia_readings(modes_by_reading):
         modes_by_reading["none"].frequency("torsion 1"),
         rtol=EIGENSOLVER_TOLERANCE,
     )
+
+
+def test_modes_below_a_cutoff_are_the_lowest_modes():
+    """The modal bridge's basis (``beam_modes_below``: LAPACK's eigenvalues in (0, omega_c^2])
+    against the same beam's lowest modes by index (``beam_modes``) and against a full dense
+    eigen-analysis written here (scipy's divide and conquer driver, all 431 pairs): the same
+    count under the cutoff, each eigenvalue omega^2 within a few eps lambda_max of the others
+    (a backward-stable dense solver's accuracy: 1e-6 relative on the lowest mode here, where
+    eps lambda_max / lambda_1 = 1.3e-6), each shape the same up to its sign."""
+    import scipy.linalg
+
+    from railbridge.bridge import beam_model, beam_modes, beam_modes_below, load_bridge
+    from railbridge.errors import ParameterError
+
+    model = beam_model(load_bridge("box-girder-36m"))
+    cutoff = 120.0
+    below = beam_modes_below(model, cutoff)
+    free = model.free_dofs
+    stiffness = model.stiffness_matrix[free][:, free].toarray()
+    mass = model.mass_matrix[free][:, free].toarray()
+    everything = scipy.linalg.eigh(stiffness, mass, eigvals_only=True)
+    count = int(np.sum(everything <= (2 * np.pi * cutoff) ** 2))
+    assert below.frequencies.size == count > 10
+    accuracy = 8 * np.finfo(float).eps * everything.max()
+    squared = (2 * np.pi * below.frequencies) ** 2
+    np.testing.assert_allclose(squared, everything[:count], rtol=0.0, atol=accuracy)
+    by_index = beam_modes(model, count)
+    np.testing.assert_allclose(
+        squared, (2 * np.pi * by_index.frequencies) ** 2, rtol=0.0, atol=accuracy
+    )
+    overlap = np.einsum("ij,ij->j", below.shapes, model.mass_matrix @ by_index.shapes)
+    np.testing.assert_allclose(np.abs(overlap), 1.0, atol=1e-6)
+    assert below.names == by_index.names
+    with pytest.raises(ParameterError, match=r"cutoff_frequency 1.0 Hz keeps no mode"):
+        beam_modes_below(model, 1.0)

@@ -18,7 +18,7 @@ from ..lazy import lazy_attributes
 from .beam import BeamModel, RotaryInertia, beam_model, element_matrices
 from .damping import RayleighDamping, bridge_rayleigh, rayleigh_coefficients, rayleigh_damping_ratio
 from .files import load_bridge
-from .modes import BeamModes, beam_modes, classify_modes
+from .modes import BeamModes, beam_modes, beam_modes_below, classify_modes
 from .moving_loads import LoadScheme, MovingLoads, nodal_loads
 from .parameters import (
     DOF_NAMES,
@@ -70,6 +70,7 @@ __all__ = [
     "Supports",
     "beam_model",
     "beam_modes",
+    "beam_modes_below",
     "bridge_rayleigh",
     "build_bridge",
     "classify_modes",

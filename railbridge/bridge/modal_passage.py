@@ -56,7 +56,7 @@ from ..simulation import (
 )
 from .beam import BeamModel
 from .damping import RayleighDamping
-from .modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS, BeamModes, beam_modes
+from .modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS, BeamModes, beam_modes_below
 from .moving_loads import ElementLoads, LoadScheme, MovingLoads
 from .passage import check_load_grid, solver_metadata
 from .sections import Readings
@@ -77,37 +77,20 @@ DEFAULT_CUTOFF_FREQUENCY = MODAL_CUTOFF_FREQUENCY
 """Modes up to this frequency are kept by default [Hz] (see
 :data:`railbridge.bridge.modes.MODAL_CUTOFF_FREQUENCY`)."""
 
-MODES_PER_HERTZ = 4
-"""How many modes are computed per hertz of the cutoff before those above it are dropped [1/Hz]:
-the 438-DOF deck has about one mode per hertz below 100 Hz."""
-
 CACHED_BASES = 16
 """How many (beam, cutoff) modal bases a process keeps."""
 
 
 def kept_modes(model: BeamModel, cutoff_frequency: float) -> BeamModes:
-    """The beam's modes up to ``cutoff_frequency`` [Hz] (computed once per beam and cutoff).
+    """The beam's modes up to ``cutoff_frequency`` [Hz] (computed once per beam and cutoff:
+    :func:`railbridge.bridge.modes.beam_modes_below`).
 
     Raises
     ------
     ParameterError
         If the cutoff keeps no mode.
     """
-    cutoff_frequency = number("cutoff_frequency", cutoff_frequency, "Hz", "positive")
-    free = model.free_dofs.size
-    estimate = max(1, min(free - 1, MODES_PER_HERTZ * int(cutoff_frequency)))
-    modes = beam_modes(model, min(estimate, free - 1))
-    keep = modes.frequencies <= cutoff_frequency
-    if not np.any(keep):
-        raise ParameterError(
-            f"cutoff_frequency {cutoff_frequency} Hz keeps no mode (the lowest is "
-            f"{modes.frequencies[0]:.4g} Hz)"
-        )
-    return BeamModes(
-        frequencies=modes.frequencies[keep],
-        shapes=modes.shapes[:, keep],
-        names=tuple(n for n, k in zip(modes.names, keep, strict=True) if k),
-    )
+    return beam_modes_below(model, cutoff_frequency)
 
 
 @dataclass(frozen=True, eq=False)
