@@ -480,3 +480,27 @@ def test_rates_derived_from_the_displacements_are_exudyns(model, bridge, gravity
     scale[:count] = np.max(np.abs(full[:, :count]))
     scale[count:] = np.max(np.abs(full[:, count:]))
     assert np.max(np.abs(through_fields - full) / scale) < 1e-9
+
+
+def test_readings_product_on_their_dofs_is_the_dense_product(model):
+    """A history's readings are computed on the DOFs each block of them uses (``_product``):
+    against the dense product u @ R^T written here, for the envelopes' kind of readings (the
+    section forces along the span, both sides), the bearings and the Table 4 kind (a few
+    readings spread over the span), on a random displacement history; round-off apart."""
+    from railbridge.bridge.sections import _product
+
+    x = np.linspace(0.0, 36.0, 40)
+    parts = [
+        Readings.sections(model, x, "left"),
+        Readings.reactions(model),
+        Readings.sections(model, [9.0, 18.0], "right"),
+        Readings.displacements(model, [4.5, 18.0, 31.5], "uz"),
+    ]
+    rng = np.random.default_rng(7)
+    u = rng.normal(size=(300, model.number_of_dofs))
+    for readings in (*parts, Readings.join(parts)):
+        for rows in (readings.stiffness, readings.mass):
+            dense = u @ rows.T
+            scale = max(np.abs(dense).max(), 1e-300)
+            np.testing.assert_allclose(_product(u, rows), dense, rtol=0.0, atol=1e-12 * scale)
+    assert np.all(_product(u, np.zeros((3, model.number_of_dofs))) == 0.0)

@@ -457,6 +457,27 @@ class Readings:
         ).reshape(n_t, n_r)
 
 
+def _product(u: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``u @ rows.T`` for readings' rows, each on a few DOFs: block by block of
+    :data:`RATE_BLOCK` rows, each block's product on the DOFs it uses only: those between its
+    first and last nonzero column (a view of ``u``) when they are mostly used, else those
+    columns gathered. The same sums without their zero terms (round-off apart): on the paper's
+    deck a block of readings uses 22 to 87 of its 438 DOFs."""
+    out = np.empty((u.shape[0], rows.shape[0]))
+    for start in range(0, rows.shape[0], RATE_BLOCK):
+        block = rows[start : start + RATE_BLOCK]
+        used = np.flatnonzero(np.any(block != 0.0, axis=0))
+        if used.size == 0:
+            out[:, start : start + RATE_BLOCK] = 0.0
+            continue
+        low, high = used[0], used[-1] + 1
+        if high - low <= 2 * used.size:  # mostly used: a view
+            out[:, start : start + RATE_BLOCK] = u[:, low:high] @ block[:, low:high].T
+        else:
+            out[:, start : start + RATE_BLOCK] = u[:, used] @ block[:, used].T
+    return out
+
+
 PAIR_BLOCK = 8192
 """(step, load) pairs whose load terms are computed together: bounded temporaries."""
 
@@ -512,7 +533,7 @@ def read(
     if rates is not None and (velocity is not None or acceleration is not None):
         raise ParameterError("give either rates or velocity and acceleration, not both")
     stiffness, viscous, inertia, constant = readings.matrices(damping, gravity)
-    values = u @ stiffness.T
+    values = _product(u, stiffness)
     kinds = np.array(readings.kinds)
     if rates is not None:
         # Rayleigh's C = alpha M + beta K: the force readings' damping and inertia terms are
@@ -528,16 +549,16 @@ def read(
         used = np.flatnonzero(np.any(inertia != 0.0, axis=1))
         for start in range(0, used.size, RATE_BLOCK):
             block = used[start : start + RATE_BLOCK]
-            v, a = rates.of_readings(u @ inertia[block].T, inertia[block])
+            v, a = rates.of_readings(_product(u, inertia[block]), inertia[block])
             values[:, block] += a + np.where(forces[block], alpha, 0.0) * v
         values += constant
         return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
     values += constant
     if velocity is not None and damping is not None:
-        values += _check_history("velocity", velocity, model, "m/s, rad/s") @ viscous.T
+        values += _product(_check_history("velocity", velocity, model, "m/s, rad/s"), viscous)
     if acceleration is not None:
         a = _check_history("acceleration", acceleration, model, "m/s^2, rad/s^2")
-        values += a @ inertia.T
+        values += _product(a, inertia)
     elif np.any(kinds == "acceleration"):
         raise ParameterError("acceleration readings need the acceleration history")
     return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
