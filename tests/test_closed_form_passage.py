@@ -504,3 +504,32 @@ def test_readings_product_on_their_dofs_is_the_dense_product(model):
             scale = max(np.abs(dense).max(), 1e-300)
             np.testing.assert_allclose(_product(u, rows), dense, rtol=0.0, atol=1e-12 * scale)
     assert np.all(_product(u, np.zeros((3, model.number_of_dofs))) == 0.0)
+
+
+@pytest.mark.parametrize("scheme", ["consistent", "node"])
+def test_each_steps_force_vector_is_the_nodal_loads_on_the_free_dofs(model, scheme):
+    """The force vector the FE passage sets at each step (``_FreeRows``, from the loads' sparse
+    nodal history mapped to the free DOFs once) against the dense nodal loads
+    (:func:`nodal_loads`) plus the base force, taken on the free DOFs: every step, exactly;
+    two loads on one element at some steps, one at a bearing node at others."""
+    from railbridge.bridge.moving_loads import ElementLoads
+    from railbridge.bridge.passage import _ElementLoads, _FreeRows
+
+    span_length = float(model.node_positions[-1])
+    steps = 9
+    position = np.column_stack(
+        [np.linspace(-1.0, span_length + 1.0, steps), np.linspace(0.2, span_length, steps)]
+    )
+    moving = MovingLoads(
+        time=np.arange(steps, dtype=float),
+        position=position,
+        eccentricity=np.array([2.4, -1.2]),
+        height=np.array([1.1, 0.0]),
+        loads=np.broadcast_to([-2.0e5, 3.0e4, 1.5e4, -7.0e4, 2.5e4], (steps, 2, 5)),
+    )
+    base = np.random.default_rng(3).normal(size=model.number_of_dofs)
+    free = model.free_dofs
+    rows = _FreeRows(_ElementLoads(ElementLoads.of(model, moving, scheme)), base, free)
+    dense = nodal_loads(model, moving, scheme)
+    for step in range(steps):
+        np.testing.assert_array_equal(rows[step], (base + dense[step])[free])

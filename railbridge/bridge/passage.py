@@ -213,13 +213,32 @@ class _ElementLoads:
 
 
 class _FreeRows:
-    """The force vector on the free DOFs of each step: the base force plus the step's loads."""
+    """The force vector on the free DOFs of each step: the base force plus the step's loads.
+
+    From element loads, each step's nonzero entries are mapped to the free DOFs once (those on
+    held DOFs dropped): a step then costs a copy of the base and one indexed addition, half the
+    time of building the full row and taking its free part (the same numbers: a step's entries
+    are on distinct DOFs)."""
 
     def __init__(self, source: _DenseLoads | _ElementLoads, base: np.ndarray, free: np.ndarray):
         self.source, self.base, self.free = source, base[free], free
+        self.mapped: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        if isinstance(source, _ElementLoads):
+            position = np.full(source.size, -1)
+            position[free] = np.arange(free.size)
+            where = position[source.indices]
+            kept = where >= 0
+            pointers = np.concatenate(([0], np.cumsum(kept)))[source.pointers]
+            self.mapped = (pointers, where[kept], source.values[kept])
 
     def __getitem__(self, index: int) -> np.ndarray:
-        return self.base + self.source.row(index)[self.free]
+        if self.mapped is None:
+            return self.base + self.source.row(index)[self.free]
+        pointers, where, values = self.mapped
+        start, end = pointers[index], pointers[index + 1]
+        row = self.base.copy()
+        row[where[start:end]] += values[start:end]
+        return row
 
 
 def solver_metadata(
