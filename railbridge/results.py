@@ -292,7 +292,7 @@ class Result:
         )
         columns = [self.time, self.train_position] + [self.histories[n] for n in names]
         # the rows as csv.writer writes them (its "\r\n" ends; plain numbers are not quoted),
-        # one format string a row: a fifth of the time of a writer call per row
+        # one format string a row: a third of the time of a writer call per row
         row = ",".join(["%.9g"] * len(columns))
         for values in np.column_stack(columns).tolist():
             buffer.write(row % tuple(values))

@@ -238,8 +238,8 @@ def beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
     """Every undamped mode of the beam up to ``cutoff_frequency`` [Hz], and none above.
 
     LAPACK computes the eigenvalues in (0, (2 pi f_c)^2] alone (``subset_by_value``), with
-    their vectors: for the paper's deck and 700 Hz, 73 of 431 (0.023 s against 0.071 s for
-    the lowest 431 by index, which an estimate of the count needed before). The same
+    their vectors: for the paper's deck and 700 Hz, 73 of 431 (0.023 s, against 0.071 s for
+    the lowest 431 by index, the count a per-hertz estimate asked for before). The same
     eigenpairs as :func:`beam_modes`' lowest ones to the dense solver's accuracy (each
     omega^2 within a few eps lambda_max, tests/test_table3_bridge.py); a shape's sign is
     LAPACK's either way. Kept per beam (by identity) and cutoff.
