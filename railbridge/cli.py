@@ -554,8 +554,9 @@ def console() -> None:
 
     The process ends here: its objects are frozen (:func:`gc.freeze`) before it exits, so that
     the interpreter's final collections do not trace them all once more (0.35 s of the exit of
-    ``railbridge run paper-n5`` measured, 0.03 s frozen); files are closed and ``atexit``
-    handlers run as usual."""
+    ``railbridge run paper-n5`` measured, 0.03 s frozen). ``atexit`` handlers run as usual;
+    objects left in reference cycles at the exit are not finalized (Python does not promise
+    that either): every command has written and renamed its files before it returns."""
     gc.set_threshold(GC_FIRST_THRESHOLD, *gc.get_threshold()[1:])
     status = main()
     gc.freeze()

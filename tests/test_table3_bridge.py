@@ -120,3 +120,9 @@ def test_modes_below_a_cutoff_are_the_lowest_modes():
     assert below.names == by_index.names
     with pytest.raises(ParameterError, match=r"cutoff_frequency 1.0 Hz keeps no mode"):
         beam_modes_below(model, 1.0)
+    # refused before the cache (which needs a hashable key), by name and unit
+    for bad in (np.array(700.0), [700.0], "700", -1.0, float("nan")):
+        with pytest.raises(ParameterError, match=r"cutoff_frequency must be .*\[Hz\]"):
+            beam_modes_below(model, bad)
+    # a cutoff whose square would overflow a float keeps every mode
+    assert beam_modes_below(model, 1e200).frequencies.size == everything.size

@@ -9,6 +9,7 @@ family holding most of its modal kinetic energy (``"vertical bending 1"``, ``"to
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -233,37 +234,47 @@ def beam_modes(model: BeamModel, number_of_modes: int) -> BeamModes:
     return modes_from_eigenpairs(model, eigenvalues, vectors)
 
 
-@functools.lru_cache(maxsize=CACHED_MODES)
 def beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
     """Every undamped mode of the beam up to ``cutoff_frequency`` [Hz], and none above.
 
-    LAPACK computes the eigenvalues in (0, (2 pi f_c)^2] alone (``subset_by_value``), with
-    their vectors: for the paper's deck and 700 Hz, 73 of 431 (0.023 s, against 0.071 s for
-    the lowest 431 by index, the count a per-hertz estimate asked for before). The same
+    LAPACK computes the eigenvalues of at most (2 pi f_c)^2 alone (``subset_by_value``), with
+    their vectors: for the paper's deck and 700 Hz, 73 of 431 (0.023 s, against 0.07 s for
+    the lowest 430 by index, the count a per-hertz estimate asked for before). The same
     eigenpairs as :func:`beam_modes`' lowest ones to the dense solver's accuracy (each
     omega^2 within a few eps lambda_max, tests/test_table3_bridge.py); a shape's sign is
-    LAPACK's either way. Kept per beam (by identity) and cutoff.
+    LAPACK's either way, and a cutoff within that accuracy of a mode's frequency may keep it
+    or not. Kept per beam (by identity) and cutoff, the cutoff checked first.
 
     Raises
     ------
     ParameterError
-        If the cutoff keeps no mode (the message gives the lowest frequency).
+        If the cutoff is not a positive number of hertz, or keeps no mode (the message gives
+        the lowest frequency).
     """
     if not isinstance(model, BeamModel):
         raise ParameterError(f"model must be a BeamModel, got {type(model).__name__}")
-    cutoff_frequency = number("cutoff_frequency", cutoff_frequency, "Hz", "positive")
+    return _beam_modes_below(model, number("cutoff_frequency", cutoff_frequency, "Hz", "positive"))
+
+
+@functools.lru_cache(maxsize=CACHED_MODES)
+def _beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
     free = model.free_dofs
     stiffness = model.stiffness_matrix[free][:, free].toarray()
     mass = model.mass_matrix[free][:, free].toarray()
-    eigenvalues, vectors = scipy.linalg.eigh(
-        stiffness, mass, subset_by_value=[-np.inf, (2.0 * np.pi * cutoff_frequency) ** 2]
-    )
+    circular = 2.0 * math.pi * cutoff_frequency
+    # a float's square overflows (an error, not inf) above 1.3e154 rad/s: every mode then
+    upper = circular * circular if circular < HIGHEST_CIRCULAR_CUTOFF else math.inf
+    eigenvalues, vectors = scipy.linalg.eigh(stiffness, mass, subset_by_value=[-math.inf, upper])
     if eigenvalues.size == 0:
         lowest = beam_modes(model, 1).frequencies[0]
         raise ParameterError(
-            f"cutoff_frequency {cutoff_frequency} Hz keeps no mode (the lowest is {lowest:.4g} Hz)"
+            f"cutoff_frequency {cutoff_frequency} Hz keeps no mode (the lowest is {lowest:.6g} Hz)"
         )
     return modes_from_eigenpairs(model, eigenvalues, vectors)
+
+
+HIGHEST_CIRCULAR_CUTOFF = 1e150
+"""[rad/s]: a cutoff above it keeps every mode (its square would overflow a float)."""
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:
