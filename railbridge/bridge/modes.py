@@ -225,12 +225,17 @@ def beam_modes(model: BeamModel, number_of_modes: int) -> BeamModes:
     if not isinstance(model, BeamModel):
         raise ParameterError(f"model must be a BeamModel, got {type(model).__name__}")
     check_number_of_modes(number_of_modes, model.free_dofs.size)
+    return _dense_modes(model, subset_by_index=[0, int(number_of_modes) - 1])
+
+
+def _dense_modes(model: BeamModel, **subset: list[float]) -> BeamModes:
+    """The modes of the beam's dense generalized symmetric eigenproblem on its free DOFs, the
+    subset of eigenpairs as ``scipy.linalg.eigh`` takes it (``subset_by_index`` or
+    ``subset_by_value``); none if the subset holds none."""
     free = model.free_dofs
     stiffness = model.stiffness_matrix[free][:, free].toarray()
     mass = model.mass_matrix[free][:, free].toarray()
-    eigenvalues, vectors = scipy.linalg.eigh(
-        stiffness, mass, subset_by_index=[0, int(number_of_modes) - 1]
-    )
+    eigenvalues, vectors = scipy.linalg.eigh(stiffness, mass, **subset)
     return modes_from_eigenpairs(model, eigenvalues, vectors)
 
 
@@ -258,19 +263,16 @@ def beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
 
 @functools.lru_cache(maxsize=CACHED_MODES)
 def _beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
-    free = model.free_dofs
-    stiffness = model.stiffness_matrix[free][:, free].toarray()
-    mass = model.mass_matrix[free][:, free].toarray()
     circular = 2.0 * math.pi * cutoff_frequency
     # a float's square overflows (an error, not inf) above 1.3e154 rad/s: every mode then
     upper = circular * circular if circular < HIGHEST_CIRCULAR_CUTOFF else math.inf
-    eigenvalues, vectors = scipy.linalg.eigh(stiffness, mass, subset_by_value=[-math.inf, upper])
-    if eigenvalues.size == 0:
+    modes = _dense_modes(model, subset_by_value=[-math.inf, upper])
+    if modes.frequencies.size == 0:
         lowest = beam_modes(model, 1).frequencies[0]
         raise ParameterError(
             f"cutoff_frequency {cutoff_frequency} Hz keeps no mode (the lowest is {lowest:.6g} Hz)"
         )
-    return modes_from_eigenpairs(model, eigenvalues, vectors)
+    return modes
 
 
 HIGHEST_CIRCULAR_CUTOFF = 1e150
