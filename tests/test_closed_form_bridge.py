@@ -161,6 +161,24 @@ def test_mode_shapes_are_mass_normalised(model, numpy_modes):
     assert np.all(shapes[model.constrained_dofs] == 0.0)
 
 
+def test_global_matrices_are_the_element_blocks_summed_without_stored_zeros(model):
+    """The global K and M against the element blocks added node by node in a plain loop, and no
+    zero stored: Exudyn's FE passage multiplies and factorises every stored entry at every step
+    (three-quarters of a straight beam's element entries are zeros)."""
+    size = model.node_positions.size * 6
+    for global_matrix, blocks in (
+        (model.stiffness_matrix, model.element_stiffness),
+        (model.mass_matrix, model.element_mass),
+    ):
+        dense = np.zeros((size, size))
+        for element, block in enumerate(blocks):
+            first = 6 * element
+            dense[first : first + 12, first : first + 12] += block
+        np.testing.assert_array_equal(global_matrix.toarray(), dense)
+        assert global_matrix.nnz == np.count_nonzero(dense)
+        assert np.all(global_matrix.data != 0.0)
+
+
 @pytest.mark.parametrize(
     ("load_dof", "inertia_name"),
     [("uz", "vertical_bending_inertia"), ("uy", "lateral_bending_inertia")],

@@ -242,6 +242,20 @@ def _read_only(array: np.ndarray) -> np.ndarray:
     return array
 
 
+def _assembled(
+    element_matrices: np.ndarray, rows: np.ndarray, columns: np.ndarray, size: int
+) -> scipy.sparse.csr_matrix:
+    """The global matrix of the elements' (n_elements, 12, 12) blocks, without the blocks'
+    zeros: a straight beam's element matrices are three-quarters zeros (the axial, torsional and
+    two bending problems do not couple), which stored explicitly made Exudyn multiply and
+    factorise four times the entries of the FE passage's system at every step."""
+    matrix = scipy.sparse.coo_matrix(
+        (element_matrices.ravel(), (rows, columns)), shape=(size, size)
+    ).tocsr()
+    matrix.eliminate_zeros()
+    return matrix
+
+
 @dataclass(frozen=True, slots=True, eq=False)
 class BeamModel:
     """The deck as an assembled 3D beam: global sparse mass and stiffness, supports.
@@ -331,12 +345,8 @@ class BeamModel:
         )
         row_index = np.repeat(indices, _ELEMENT_DOFS, axis=1).ravel()
         col_index = np.tile(indices, (1, _ELEMENT_DOFS)).ravel()
-        stiffness = scipy.sparse.coo_matrix(
-            (element_stiffness.ravel(), (row_index, col_index)), shape=(size, size)
-        ).tocsr()
-        mass = scipy.sparse.coo_matrix(
-            (element_mass.ravel(), (row_index, col_index)), shape=(size, size)
-        ).tocsr()
+        stiffness = _assembled(element_stiffness, row_index, col_index, size)
+        mass = _assembled(element_mass, row_index, col_index, size)
 
         supports = geometry.support_positions
         nodes = [int(np.argmin(np.abs(positions - x))) + 1 for x in supports]
