@@ -50,6 +50,7 @@ __all__ = [
     "solve_newmark",
     "step_segments",
     "symbolic_offset",
+    "symbolic_spring_input",
 ]
 
 NEWMARK_BETA = 0.25
@@ -207,27 +208,27 @@ def input_schedule(
 ) -> tuple[list[tuple[int, str, Sequence[Any]]], dict[int, list[tuple[int, str, Any]]]]:
     """Split the inputs into those set before every step and those set only where they change.
 
-    A one-dimensional numpy array of values is looked at: if it changes at more than
-    :data:`DENSE_INPUT_FRACTION` of the visited steps it is set before every step, otherwise
-    only before the steps where it changes (by step number; never if it is constant). An array
-    of vectors, or any other sequence (possibly computed on demand), is set before every step.
+    A numpy array of values, one value (or one row: a vector) a step, is looked at: if it
+    changes at more than :data:`DENSE_INPUT_FRACTION` of the visited steps it is set before
+    every step, otherwise only before the steps where it changes (by step number; never if it
+    is constant). Any other sequence (possibly computed on demand) is set before every step.
     """
     dense: list[tuple[int, str, Sequence[Any]]] = []
     sparse: dict[int, list[tuple[int, str, Any]]] = {}
     for item, parameter, values in inputs:
-        if not isinstance(values, np.ndarray):
-            dense.append((item, parameter, values))
-            continue
-        if values.ndim > 1:
+        if not isinstance(values, np.ndarray) or values.ndim > 2:
             dense.append((item, parameter, values))
             continue
         on_grid = values[grid]
-        changes = grid[1:][on_grid[1:] != on_grid[:-1]]
+        changed = on_grid[1:] != on_grid[:-1]
+        if changed.ndim > 1:
+            changed = changed.any(axis=1)
+        changes = grid[1:][changed]
         if changes.size > DENSE_INPUT_FRACTION * (grid.size - 1):
             dense.append((item, parameter, values.tolist()))
             continue
         for step in changes.tolist():
-            sparse.setdefault(step, []).append((item, parameter, float(values[step])))
+            sparse.setdefault(step, []).append((item, parameter, values[step].tolist()))
     return dense, sparse
 
 
@@ -289,6 +290,76 @@ def symbolic_offset(mbs: Any, item: int, terms: Sequence[HarmonicTerm]) -> Any:
 
     function = CreateSymbolicUserFunction(mbs, offset, "offsetUserFunction", item)
     mbs.SetObjectParameter(item, "offsetUserFunction", function)
+    return function
+
+
+def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any) -> tuple[Any, Any]:
+    """The sum of the terms and of their time derivatives at the symbolic time ``t``."""
+    symbolic = exu.symbolic
+    one, zero = symbolic.Real(1.0), symbolic.Real(0.0)
+    value, rate = zero, zero
+    for term in terms:
+        angle = term.angular_frequency * t + term.phase
+        window = one
+        if math.isfinite(term.start):
+            window = window * symbolic.IfThenElse(t >= term.start, one, zero)
+        if math.isfinite(term.end):
+            window = window * symbolic.IfThenElse(t <= term.end, one, zero)
+        value = value + term.amplitude * symbolic.sin(angle) * window
+        rate = rate + term.amplitude * term.angular_frequency * symbolic.cos(angle) * window
+    return value, rate
+
+
+def symbolic_spring_input(
+    mbs: Any, item: int, terms: Sequence[Sequence[HarmonicTerm]], sign: float
+) -> Any:
+    """Give a Cartesian spring-damper one end moved by prescribed harmonic displacements.
+
+    Its force becomes k (dp - offset + s r(t)) + d (dv + s r'(t)) per axis, r the sum of each
+    axis's terms and r' its time derivative, s = ``sign`` (+1 when the moved end is the
+    spring's second marker, whose displacement adds to dp = p_1 - p_0; -1 for the first): the
+    force of the same spring whose end were a node held at that motion, with no node, no
+    constraint and no Python per step. An Exudyn symbolic ``springForceUserFunction``; the
+    spring's ``offset`` parameter (what a pre-step function sets) still acts as in Exudyn's own
+    law (Exudyn passes the function dp - offset as its displacement).
+
+    Parameters
+    ----------
+    terms : sequence of three sequences of HarmonicTerm
+        The terms of the moved end's x, y and z displacement [m].
+
+    Returns
+    -------
+    exudyn.symbolic.UserFunction
+        Keep it alive as long as the system: it holds the expression Exudyn evaluates.
+    """
+    from exudyn.advancedUtilities import CreateSymbolicUserFunction
+
+    axes = tuple(tuple(axis) for axis in terms)
+    if len(axes) != 3:
+        raise ValueError(f"terms must be given for the three axes, got {len(axes)}")
+    s = float(sign)
+
+    def force(
+        main_system: Any,
+        t: Any,
+        item_number: Any,
+        displacement: Any,
+        velocity: Any,
+        stiffness: Any,
+        damping: Any,
+        offset: Any,
+    ) -> Any:
+        out = []
+        for i, axis in enumerate(axes):
+            value, rate = _symbolic_terms(axis, t)
+            out.append(
+                stiffness[i] * (displacement[i] + s * value) + damping[i] * (velocity[i] + s * rate)
+            )
+        return out
+
+    function = CreateSymbolicUserFunction(mbs, force, "springForceUserFunction", item)
+    mbs.SetObjectParameter(item, "springForceUserFunction", function)
     return function
 
 

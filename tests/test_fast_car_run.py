@@ -18,7 +18,7 @@ import pytest
 
 from railbridge.scenario import load_scenario
 from railbridge.vehicles import RunOptions, run_on_rigid_deck, run_train
-from railbridge.vehicles.rigid_deck import notch_window_grid, on_fine_grid
+from railbridge.vehicles.rigid_deck import notch_rates, notch_window_grid, on_fine_grid
 
 CONTACT_FORCE_TOLERANCE = 0.005
 """The issue's target: contact forces within 0.5 % of the fine-step reference, peak-normalised
@@ -29,6 +29,9 @@ reference, each normalised by its own peak. (Its yaw acceleration, 0.006 rad/s^2
 per-wheel sampling, differs by 0.6 % of that peak: 4e-5 rad/s^2.)"""
 ROUND_OFF = 1e-9
 """Symbolic and tabulated rails: the same numbers but for round-off, relative to the peak."""
+PRESCRIBED_WHEELS_TOLERANCE = 1e-4
+"""Prescribed against constrained wheels, relative to the peak: two discretisations of the same
+wheel velocity, fifty times inside the fast run's own 0.5 % against the reference."""
 
 
 def train_runs(name: str, **options):
@@ -98,7 +101,9 @@ def test_symbolic_rails_equal_tabulated_rails(car, sampling):
         run_on_rigid_deck(
             car,
             irregularities,
-            options=RunOptions(sampling=sampling, rail_input=rail_input, stepping="fixed"),
+            options=RunOptions(
+                sampling=sampling, rail_input=rail_input, stepping="fixed", wheels="constrained"
+            ),
             **common,
         )
         for rail_input in ("symbolic", "table")
@@ -106,6 +111,78 @@ def test_symbolic_rails_equal_tabulated_rails(car, sampling):
     peak = np.abs(runs[1].vertical_force).max()
     assert np.abs(runs[0].vertical_force - runs[1].vertical_force).max() < ROUND_OFF * peak
     assert np.abs(runs[0].lateral_force - runs[1].lateral_force).max() < ROUND_OFF * peak
+
+
+@pytest.mark.parametrize(("name", "sampling"), [("paper-n5", "car"), ("paper-n11.7", "wheel")])
+def test_prescribed_wheels_match_constrained_wheels(name, sampling):
+    """The wheels as the moved ends of their springs (no nodes, the default) against wheel
+    nodes held on the rail by constraints, the same fine step everywhere: one model, whose
+    wheel velocity differs only in how it is discretised (the undulations' exact rate against
+    Newmark's relation on the held node; the notch's rate that relation in both), so the
+    contact forces within PRESCRIBED_WHEELS_TOLERANCE of the peak dynamic force and the
+    carbody's accelerations within ten times that of their peaks.
+
+    The bogies' accelerations differ more, and the difference is the constrained model's: the
+    held node's velocity, 2 (u_n+1 - u_n) / h - v_n, keeps an alternating part from step to
+    step (its start from a forward difference), which the wheel's dampers pass to the bogies
+    as a sawtooth (up to 0.13 rad/s^2 in the rear bogie's roll at n = 11.7, against a peak of
+    0.14) that the carbody's secondary suspension filters out; the prescribed wheel has none
+    (checked before the first impact, where the bogies move with the undulations alone)."""
+    scenario = load_scenario(name)
+    common = dict(
+        speed=scenario.conditions.speed,
+        span_length=scenario.bridge.geometry.span_length,
+        gravity=scenario.conditions.gravity,
+    )
+    base = dataclasses.replace(scenario.vehicle_run, sampling=sampling, stepping="fixed")
+    prescribed, constrained = (
+        run_train(
+            scenario.train,
+            scenario.irregularities,
+            options=dataclasses.replace(base, wheels=wheels),
+            **common,
+        ).runs[0]
+        for wheels in ("prescribed", "constrained")
+    )
+    assert prescribed.metadata["wheels"] == "prescribed"
+    assert constrained.metadata["wheels"] == "constrained"
+    assert peak_normalised(prescribed, constrained) < PRESCRIBED_WHEELS_TOLERANCE
+    np.testing.assert_array_equal(
+        prescribed.static_vertical_force, constrained.static_vertical_force
+    )
+    for i, (body, dof) in enumerate(constrained.dofs):
+        a, b = prescribed.acceleration[:, i], constrained.acceleration[:, i]
+        if body == "carbody" and dof in ("y", "z"):
+            assert np.abs(a - b).max() <= 10 * PRESCRIBED_WHEELS_TOLERANCE * np.abs(b).max()
+
+    def sawtooth(values):  # each step's departure from its neighbours' mean, largest
+        return np.abs(values[1:-1] - 0.5 * (values[:-2] + values[2:])).max()
+
+    # before the first impact (the first step whose force departs from its neighbours' mean by
+    # 1 % of the peak dynamic force), the bogies' accelerations
+    dynamic = constrained.vertical_force - constrained.static_vertical_force
+    kink = np.abs(dynamic[1:-1] - 0.5 * (dynamic[:-2] + dynamic[2:])).max(axis=1)
+    first = int(np.argmax(kink > 0.01 * np.abs(dynamic).max()))
+    assert first > 100
+    bogies = [i for i, (body, _) in enumerate(constrained.dofs) if body != "carbody"]
+    assert sawtooth(prescribed.acceleration[:first, bogies]) < 0.01 * sawtooth(
+        constrained.acceleration[:first, bogies]
+    )
+
+
+def test_wheels_fall_back_to_constraints_where_they_must(car):
+    """The table input and the preloaded reading keep the constrained wheels."""
+    irregularities = load_scenario("paper-n5").irregularities
+    common = dict(speed=20.0, start=-12.0, end=-10.0, gravity=10.0)
+    for options in (
+        RunOptions(rail_input="table"),
+        RunOptions(gravity_stiffness=True),
+        RunOptions(wheels="constrained"),
+    ):
+        run = run_on_rigid_deck(car, irregularities, options=options, **common)
+        assert run.metadata["wheels"] == "constrained"
+    run = run_on_rigid_deck(car, irregularities, options=RunOptions(), **common)
+    assert run.metadata["wheels"] == "prescribed"
 
 
 def test_preloaded_run_has_no_sawtooth(car):
@@ -146,3 +223,21 @@ def test_fine_grid_interpolation_is_exact_for_cubics():
     out = on_fine_grid(grid, spiked[grid], 200)
     outside = ~np.isin(np.arange(201), window)
     np.testing.assert_allclose(out[outside], values[outside], atol=1e-11 * np.abs(cubic).max())
+
+
+def test_notch_rates_are_newmarks_relation_step_by_step():
+    """The alternating-sign sum against v_j+1 = 2 (u_j+1 - u_j) / h_j - v_j in a loop, on a
+    variable grid; and a 1 - cos dip sampled whole leaves no rate after it."""
+    rng = np.random.default_rng(3)
+    grid = np.cumsum(np.concatenate(([0], rng.integers(1, 6, size=60))))
+    values = rng.normal(size=grid.size)
+    rates = notch_rates(values, grid, 2.5e-4, 0.7)
+    expected = [0.7]
+    for j in range(grid.size - 1):
+        h = 2.5e-4 * (grid[j + 1] - grid[j])
+        expected.append(2.0 * (values[j + 1] - values[j]) / h - expected[-1])
+    np.testing.assert_allclose(rates, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
+    steps = np.arange(40)
+    dip = np.where(steps <= 10, 0.5 * (1.0 - np.cos(2.0 * np.pi * steps / 10)), 0.0)
+    after = notch_rates(dip, steps, 1.0, 0.0)[11:]
+    assert np.abs(after).max() < 1e-12

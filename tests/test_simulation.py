@@ -129,6 +129,24 @@ def test_inputs_are_set_only_where_they_change():
     assert sparse == {4: [(2, "offset", 1.0)], 6: [(2, "offset", 0.0)]}
 
 
+def test_vector_inputs_are_set_only_where_a_row_changes():
+    """A (steps, 3) offset (a spring's, with prescribed wheels) is set as its row where the row
+    changes, on the visited steps only; one changing at most steps is set before every step."""
+    grid = np.array([0, 2, 4, 5, 6, 8, 10])
+    notch = np.zeros((11, 3))
+    notch[5] = [0.0, 0.0, -1.0]
+    notch[6] = [0.0, 0.0, -0.5]
+    moving = np.column_stack([np.zeros(11), np.zeros(11), np.arange(11.0)])
+    dense, sparse = input_schedule([(7, "offset", notch), (8, "offset", moving)], grid)
+    assert [item for item, _, _ in dense] == [8]
+    assert dense[0][2][3] == [0.0, 0.0, 3.0]
+    assert sparse == {
+        5: [(7, "offset", [0.0, 0.0, -1.0])],
+        6: [(7, "offset", [0.0, 0.0, -0.5])],
+        8: [(7, "offset", [0.0, 0.0, 0.0])],
+    }
+
+
 def test_rates_from_displacements_equal_exudyns():
     """Newmark's relations applied to Exudyn's displacements give Exudyn's own velocities and
     accelerations (what lets the FE passage store its displacements only)."""

@@ -8,7 +8,9 @@ no algebraic equations, small rotations read directly as roll, pitch, yaw), its 
 ground by coordinate constraints. Each :class:`~railbridge.vehicles.base.WheelSpec` becomes a
 massless ``NodePoint`` whose three coordinates are tied to ground by coordinate constraints: the
 constraints' offsets are the prescribed wheel displacements (longitudinal 0, lateral, vertical),
-and their Lagrange multipliers are the wheel-rail contact forces. Each
+and their Lagrange multipliers are the wheel-rail contact forces (``wheels="constrained"``); or,
+with ``wheels="prescribed"``, nothing: the springs at the wheel end on the ground at its
+reference position, for the run to move that end in their force law. Each
 :class:`~railbridge.vehicles.base.SuspensionSpec` becomes a ``CartesianSpringDamper``.
 
 Two readings of gravity, side by side (see :func:`build_vehicle`):
@@ -24,7 +26,7 @@ Two readings of gravity, side by side (see :func:`build_vehicle`):
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import exudyn as exu
@@ -32,10 +34,11 @@ import numpy as np
 from exudyn.itemInterface import NodePoint
 from exudyn.utilities import RigidBodyInertia
 
-from ..arguments import number
+from ..arguments import choice, number
 from ..errors import ParameterError, SimulationError
 from ..simulation import new_system, quiet_settings
 from .base import BODY_DOFS, VehicleType
+from .run_options import WHEEL_MODELS
 
 __all__ = [
     "DYNAMIC_CONSTRAINT_FORCE_SIGN",
@@ -94,6 +97,10 @@ class VehicleSystem:
         Exudyn spring-damper of each suspension, by name.
     gravity_loads : tuple
         Exudyn loads carrying the bodies' weights.
+    wheel_springs : dict
+        With prescribed wheels (``build_vehicle(..., wheels="prescribed")``): the suspensions
+        with an end at each wheel, by wheel name, each as (suspension name, sign): +1 when the
+        wheel is the spring's second end, -1 when its first. Empty with constrained wheels.
     """
 
     vehicle: VehicleType
@@ -106,6 +113,7 @@ class VehicleSystem:
     wheel_constraints: dict[tuple[str, str], Any]
     suspension_objects: dict[str, Any]
     gravity_loads: tuple[Any, ...]
+    wheel_springs: dict[str, tuple[tuple[str, float], ...]] = field(default_factory=dict)
 
     def held_coordinates(self, mbs: Any) -> list[int]:
         """Global ODE2 indices of every coordinate held by a constraint (wheels, held body DOFs)."""
@@ -165,6 +173,7 @@ def build_vehicle(
     gravity: float,
     gravity_stiffness: bool = False,
     prefix: str = "",
+    wheels: str = "constrained",
 ) -> VehicleSystem:
     """Add a vehicle to an Exudyn system.
 
@@ -184,6 +193,13 @@ def build_vehicle(
     prefix : str
         Put before the Exudyn names of its items (``"car 2 "``: several cars in one system need
         unique names); the returned maps stay keyed by the vehicle's own names.
+    wheels : {"constrained", "prescribed"}
+        "constrained": each wheel an Exudyn point node held by coordinate constraints, whose
+        offsets carry the rail (the only way a wheel can ride on a deck, and the reference);
+        "prescribed": no wheel nodes, each spring's wheel end fixed at the wheel's reference
+        position, for :func:`railbridge.simulation.symbolic_spring_input` to move it (a wheel is
+        massless: its node only passes the spring's force to the rail). The bodies and springs
+        are the same; no spring may join two wheels.
 
     Returns
     -------
@@ -191,6 +207,7 @@ def build_vehicle(
     """
     if not gravity >= 0:
         raise ParameterError(f"gravity must be >= 0 [m/s^2], got {gravity}")
+    choice("wheels", wheels, WHEEL_MODELS)
     vehicle.check()
     origin_vector = np.asarray(origin, dtype=float)
 
@@ -218,9 +235,13 @@ def build_vehicle(
                 )
 
     wheel_nodes, wheel_constraints = {}, {}
+    prescribed = wheels == "prescribed"
+    ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0]) if prescribed else None
     for wheel in vehicle.wheels():
         position = origin_vector + np.asarray(wheel.position)
         positions[wheel.name] = position
+        if prescribed:
+            continue
         node = mbs.AddNode(NodePoint(name=prefix + wheel.name, referenceCoordinates=list(position)))
         wheel_nodes[wheel.name] = node
         for i, direction in enumerate(WHEEL_DIRECTIONS):
@@ -229,17 +250,25 @@ def build_vehicle(
             )
 
     suspension_objects = {}
+    wheel_springs: dict[str, list[tuple[str, float]]] = {}
     for spring in vehicle.suspensions():
         point = origin_vector + np.asarray(spring.position)
+        if prescribed and spring.upper not in body_objects and spring.lower not in body_objects:
+            raise ParameterError(
+                f"suspension {spring.name!r} joins two wheels ({spring.upper!r}, "
+                f"{spring.lower!r}): it needs wheels = 'constrained'"
+            )
 
         def item(name: str, point: np.ndarray = point) -> tuple[Any, list[float]]:
             if name in body_objects:
                 return body_objects[name], list(point - positions[name])
+            if prescribed:  # the wheel's reference position on the ground
+                return ground, list(positions[name])
             return wheel_nodes[name], [0.0, 0.0, 0.0]
 
         upper, upper_local = item(spring.upper)
         lower, lower_local = item(spring.lower)
-        suspension_objects[spring.name] = mbs.CreateCartesianSpringDamper(
+        created = mbs.CreateCartesianSpringDamper(
             name=prefix + spring.name,
             itemNumbers=[upper, lower],
             localPosition0=upper_local,
@@ -247,6 +276,11 @@ def build_vehicle(
             stiffness=list(spring.stiffness),
             damping=list(spring.damping),
         )
+        suspension_objects[spring.name] = created
+        if prescribed:
+            for end, sign in ((spring.upper, -1.0), (spring.lower, 1.0)):
+                if end not in body_objects:
+                    wheel_springs.setdefault(end, []).append((spring.name, sign))
     return VehicleSystem(
         vehicle=vehicle,
         origin=tuple(float(v) for v in origin_vector),  # type: ignore[arg-type]
@@ -258,6 +292,7 @@ def build_vehicle(
         wheel_constraints=wheel_constraints,
         suspension_objects=suspension_objects,
         gravity_loads=tuple(loads),
+        wheel_springs={name: tuple(springs) for name, springs in wheel_springs.items()},
     )
 
 

@@ -1,11 +1,17 @@
 """A vehicle running at constant speed on a rigid, fixed deck over irregular rails (Exudyn).
 
 The vehicle stays at x = 0 in the Exudyn model and the track moves under it: at time t its centre
-is at track position s(t) = s_0 + V t and wheel w at s(t) + x_w. Each step, a pre-step function
-sets the offsets of the wheels' coordinate constraints to the prescribed displacements:
+is at track position s(t) = s_0 + V t and wheel w at s(t) + x_w. Each wheel is moved to its
+prescribed displacement:
 
 - lateral:  the rail's lateral irregularity;
-- vertical: the rail's vertical irregularity minus the wheel's own notch depth at its position.
+- vertical: the rail's vertical irregularity minus the wheel's own notch depth at its position;
+
+either as the offsets of the coordinate constraints that hold its node (``wheels =
+"constrained"``: set by a pre-step function, or the undulations as symbolic functions of time),
+or, with no wheel node, in the force law of the springs at it (``"prescribed"``, the default with
+symbolic rails: :func:`railbridge.simulation.symbolic_spring_input`, the notches as an offset of
+those springs set around each impact).
 
 Two samplings of the rail irregularity, side by side (``sampling``):
 
@@ -48,6 +54,7 @@ from ..simulation import (
     read_sensor,
     solve_newmark,
     symbolic_offset,
+    symbolic_spring_input,
 )
 from .assembly import (
     DYNAMIC_CONSTRAINT_FORCE_SIGN,
@@ -437,17 +444,19 @@ def _set_initial_state(
     irregularities: Any,
     options: RunOptions,
     offsets: dict[tuple[str, str], np.ndarray],
-    parameters: dict[tuple[str, str], np.ndarray],
+    inputs: list[tuple[int, str, np.ndarray]],
     *,
     step: float,
     speed: float,
     position: float,
 ) -> None:
-    """Wheels on the profile (positions and velocities, no start-up kick), each constraint's
-    offset parameter at its first value, bodies in the linear steady state on the undulations
+    """Wheel nodes on the profile (positions and velocities, no start-up kick), each input's
+    parameter at its first value, bodies in the linear steady state on the undulations
     (``initial_state = "steady"``) or at rest."""
     vehicle = system.vehicle
     for wheel in vehicle.wheels():
+        if wheel.name not in system.wheel_nodes:  # prescribed wheels: no nodes
+            continue
         lateral, vertical = offsets[(wheel.name, "y")], offsets[(wheel.name, "z")]
         node = system.wheel_nodes[wheel.name]
         mbs.SetNodeParameter(node, "initialCoordinates", [0.0, lateral[0], vertical[0]])
@@ -456,8 +465,8 @@ def _set_initial_state(
             "initialVelocities",
             [0.0, (lateral[1] - lateral[0]) / step, (vertical[1] - vertical[0]) / step],
         )
-    for key, values in parameters.items():
-        mbs.SetObjectParameter(system.wheel_constraints[key], "offset", float(values[0]))
+    for item, parameter, values in inputs:
+        mbs.SetObjectParameter(item, parameter, values[0].tolist())
     if options.initial_state != "steady":
         return
     dofs, q0, v0 = steady_state(vehicle, irregularities, position, speed, options.sampling)
@@ -473,26 +482,40 @@ def _set_initial_state(
         mbs.SetNodeParameter(node, "initialVelocities", list(velocities))
 
 
-def _contact_forces(
+def _wheel_forces(
     vehicle: VehicleType,
-    sensors: dict[tuple[str, str], int],
+    constraint_sensors: dict[tuple[str, str], int],
+    spring_sensors: dict[str, tuple[tuple[int, float], ...]],
     stored: Any,
-    *,
-    gravity: float,
-    preloaded: bool,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The rail's vertical and lateral forces on each wheel (n_times, n_wheels), static load
-    included, and each wheel's static load [N]."""
+) -> tuple[np.ndarray, np.ndarray]:
+    """The rail's dynamic vertical and lateral forces on each wheel (n_times, n_wheels) [N]:
+    from its constraints' forces (constrained wheels), or, a wheel being massless, from the
+    springs at it (prescribed wheels: s f of each, f the spring's law, which pulls the spring's
+    second end by -f and its first by +f)."""
     names = tuple(w.name for w in vehicle.wheels())
+    if spring_sensors:
+        forces = [sum(sign * stored(sensor) for sensor, sign in spring_sensors[n]) for n in names]
+        return (
+            np.column_stack([force[:, 2] for force in forces]),
+            np.column_stack([force[:, 1] for force in forces]),
+        )
     sign = DYNAMIC_CONSTRAINT_FORCE_SIGN
-    vertical = sign * np.column_stack([stored(sensors[(n, "z")])[:, 0] for n in names])
-    lateral = sign * np.column_stack([stored(sensors[(n, "y")])[:, 0] for n in names])
+    return (
+        sign * np.column_stack([stored(constraint_sensors[(n, "z")])[:, 0] for n in names]),
+        sign * np.column_stack([stored(constraint_sensors[(n, "y")])[:, 0] for n in names]),
+    )
+
+
+def _with_static_loads(
+    vehicle: VehicleType, vertical: np.ndarray, *, gravity: float, preloaded: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """The vertical contact forces with each wheel's static load (the linear reading runs
+    about static equilibrium), and the static loads [N]."""
     static_loads = static_wheel_loads(vehicle, gravity=gravity)
-    static_reference = np.array([static_loads[n] for n in names])
+    static_reference = np.array([static_loads[w.name] for w in vehicle.wheels()])
     if not preloaded:
-        # the linear reading runs about static equilibrium: add each wheel's static share
         vertical = vertical + static_reference
-    return vertical, lateral, static_reference
+    return vertical, static_reference
 
 
 def _body_motions(
@@ -508,6 +531,77 @@ def _body_motions(
     if preloaded:
         displacement = displacement - displacement[:1]  # about the settled state
     return dofs, displacement, acceleration
+
+
+def _can_prescribe(vehicle: VehicleType, options: RunOptions) -> bool:
+    """Whether the run may model the wheels as prescribed ends of their springs: asked for, no
+    spring joining two wheels, and a vertical stiffness in every spring at a wheel (a notch
+    enters it as the equivalent offset n + (d / k) n')."""
+    if options.wheels != "prescribed":
+        return False
+    wheels = {w.name for w in vehicle.wheels()}
+    for spring in vehicle.suspensions():
+        ends = {spring.upper, spring.lower} & wheels
+        if len(ends) == 2 or (ends and not spring.stiffness[2] > 0.0):
+            return False
+    return True
+
+
+def notch_rates(values: np.ndarray, grid: np.ndarray, step: float, initial: float) -> np.ndarray:
+    """The rate Newmark's average-acceleration method gives a coordinate held at ``values`` on
+    the visited steps: v_j+1 = 2 (u_j+1 - u_j) / h_j - v_j, from ``initial``, summed at once
+    with alternating signs (what a constrained wheel's node has; Exudyn's own relation).
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        (n_visited,) the coordinate at the visited steps [m].
+    grid : numpy.ndarray
+        (n_visited,) the visited step numbers [-].
+    step : float
+        The fine step [s].
+    initial : float
+        The rate at the first visited step [m/s].
+    """
+    terms = np.empty(values.size)
+    terms[0] = initial
+    terms[1:] = 2.0 * np.diff(values) / (step * np.diff(grid))
+    signs = np.where(np.arange(values.size) % 2 == 0, 1.0, -1.0)
+    return signs * np.cumsum(signs * terms)
+
+
+def _notch_spring_offsets(
+    vehicle: VehicleType,
+    system: Any,
+    depths: dict[str, np.ndarray],
+    grid: np.ndarray | None,
+    *,
+    step: float,
+    steps: int,
+) -> list[tuple[int, str, np.ndarray]]:
+    """The offset of each spring at a prescribed wheel (n_steps + 1, 3) [m]: the wheel's notch
+    n = -depth and its rate n' as the one vertical offset -s (n + (d_z / k_z) n') that gives the
+    spring k_z (dp_z + s n) + d_z (dv_z + s n'); n' the rate Newmark's method gives the held
+    wheel of the constrained model (:func:`notch_rates`), zero where the wheel is off its notch
+    at this step and the one before (the rate's remaining alternation, rounding-off size on the
+    paper's notches, left out: the offset is then set only around the impacts)."""
+    visited = np.arange(steps + 1) if grid is None else np.asarray(grid)
+    laws = {s.name: s for s in vehicle.suspensions()}
+    inputs = []
+    for wheel, attached in system.wheel_springs.items():
+        notch = -depths[wheel]
+        if not notch.any():
+            continue
+        on_grid = notch[visited]
+        rate = notch_rates(on_grid, visited, step, (notch[1] - notch[0]) / step)
+        off = np.concatenate(([on_grid[0] == 0.0], (on_grid[1:] == 0.0) & (on_grid[:-1] == 0.0)))
+        rate[off] = 0.0
+        for spring, sign in attached:
+            law = laws[spring]
+            offset = np.zeros((steps + 1, 3))
+            offset[visited, 2] = -sign * (on_grid + law.damping[2] / law.stiffness[2] * rate)
+            inputs.append((system.suspension_objects[spring], "offset", offset))
+    return inputs
 
 
 def run_on_rigid_deck(
@@ -565,31 +659,64 @@ def run_on_rigid_deck(
     exudyn_system = new_system()
     mbs = exudyn_system.mbs
     preloaded = options.gravity_stiffness
+    # the undulations in Exudyn's symbolic functions, the notches in an offset parameter (not in
+    # the preloaded reading: Exudyn's static settling would evaluate the functions at a
+    # pseudo-time 0 ... 1 s; not with random tracks or measured profiles, which are tables:
+    # then everything goes into the constraints' offset parameter)
+    symbolic = options.rail_input == "symbolic" and not preloaded and not irregularities.tabulated
+    wheels = "prescribed" if symbolic and _can_prescribe(vehicle, options) else "constrained"
     system = build_vehicle(
-        mbs, vehicle, gravity=gravity if preloaded else 0.0, gravity_stiffness=preloaded
+        mbs,
+        vehicle,
+        gravity=gravity if preloaded else 0.0,
+        gravity_stiffness=preloaded,
+        wheels=wheels,
     )
-    if options.rail_input == "symbolic" and not preloaded and not irregularities.tabulated:
-        # the undulations in Exudyn's symbolic functions, the notches in the offset parameter
-        # (not in the preloaded reading: Exudyn's static settling would evaluate the functions at
-        # a pseudo-time 0 ... 1 s; not with random tracks or measured profiles, which are
-        # tables: then everything goes into the offset parameter)
-        parameters = {
-            key: -depths[key[0]] if key[1] == "z" else 0.0 * values
-            for key, values in offsets.items()
-        }
-        terms = _harmonic_terms(
+    terms = (
+        _harmonic_terms(
             vehicle, irregularities, position=positions[0], speed=speed, sampling=options.sampling
         )
+        if symbolic
+        else {}
+    )
+    constraint_sensors: dict[tuple[str, str], int] = {}
+    spring_sensors: dict[str, tuple[tuple[int, float], ...]] = {}
+    if wheels == "prescribed":
+        objects = system.suspension_objects
+        functions = [
+            symbolic_spring_input(
+                mbs, objects[spring], ([], terms[(name, "y")], terms[(name, "z")]), sign
+            )
+            for name, springs in system.wheel_springs.items()
+            for spring, sign in springs
+        ]
+        inputs = _notch_spring_offsets(vehicle, system, depths, grid, step=step, steps=steps)
+        spring_sensors = {
+            name: tuple(
+                (add_object_sensor(mbs, objects[spring], "force"), sign) for spring, sign in springs
+            )
+            for name, springs in system.wheel_springs.items()
+        }
     else:
-        parameters, terms = offsets, {}
-    symbolic = [
-        symbolic_offset(mbs, system.wheel_constraints[key], rail)
-        for key, rail in terms.items()
-        if rail
-    ]
-    force_sensors = {
-        key: add_object_sensor(mbs, system.wheel_constraints[key], "force") for key in offsets
-    }
+        parameters = (
+            {
+                key: -depths[key[0]] if key[1] == "z" else 0.0 * values
+                for key, values in offsets.items()
+            }
+            if symbolic
+            else offsets
+        )
+        functions = [
+            symbolic_offset(mbs, system.wheel_constraints[key], rail)
+            for key, rail in terms.items()
+            if rail
+        ]
+        inputs = [
+            (system.wheel_constraints[key], "offset", values) for key, values in parameters.items()
+        ]
+        constraint_sensors = {
+            key: add_object_sensor(mbs, system.wheel_constraints[key], "force") for key in offsets
+        }
     body_sensors = {
         (body.name, output): add_node_sensor(mbs, system.body_nodes[body.name], output)
         for body in vehicle.bodies()
@@ -601,7 +728,7 @@ def run_on_rigid_deck(
         irregularities,
         options,
         offsets,
-        parameters,
+        inputs,
         step=step,
         speed=speed,
         position=positions[0],
@@ -623,22 +750,21 @@ def run_on_rigid_deck(
         ),
         time_step=step,
         number_of_steps=steps,
-        inputs=[
-            (system.wheel_constraints[key], "offset", values) for key, values in parameters.items()
-        ],
+        inputs=inputs,
         what=what,
         after_assemble=(lambda: settle(mbs, system)) if preloaded else None,
         grid=grid,
     )
-    del symbolic  # Exudyn held on to them while it solved
+    del functions  # Exudyn held on to them while it solved
 
     def stored(sensor: int) -> np.ndarray:
         return read_sensor(
             mbs, sensor, time_step=step, number_of_steps=steps, what=what, grid=grid
         )[1]
 
-    vertical, lateral, static_reference = _contact_forces(
-        vehicle, force_sensors, stored, gravity=gravity, preloaded=preloaded
+    vertical, lateral = _wheel_forces(vehicle, constraint_sensors, spring_sensors, stored)
+    vertical, static_reference = _with_static_loads(
+        vehicle, vertical, gravity=gravity, preloaded=preloaded
     )
     dofs, displacement, acceleration = _body_motions(vehicle, body_sensors, stored, preloaded)
     if grid is not None:
@@ -667,6 +793,7 @@ def run_on_rigid_deck(
         metadata={
             "steps": steps if grid is None else len(grid) - 1,
             "stepping": "fixed" if grid is None else "variable",
+            "wheels": wheels,
             "exudyn": exu.__version__,
         },
     )

@@ -19,6 +19,7 @@ __all__ = [
     "RAIL_INPUTS",
     "SAMPLINGS",
     "STEPPINGS",
+    "WHEEL_MODELS",
     "RunOptions",
     "choose_time_step",
 ]
@@ -32,6 +33,9 @@ STEPPINGS = ("variable", "fixed")
 RAIL_INPUTS = ("symbolic", "table")
 """How the rail undulations reach Exudyn: closed-form functions it evaluates, or values set
 each step."""
+WHEEL_MODELS = ("prescribed", "constrained")
+"""How the wheels are modelled: no Exudyn nodes, their motion in the springs' force law; or
+point nodes held on the rail by constraints."""
 POINTS_PER_WAVELENGTH = 40
 """Default resolution of the shortest rail wavelength [steps per wavelength]."""
 STEPS_PER_NOTCH = 10
@@ -153,6 +157,17 @@ class RunOptions(Parameters):
         in either case. The same numbers to round-off (tests/test_rigid_deck.py); "table" is the
         way of any profile that is not a sum of harmonics, and the preloaded reading always takes
         it (Exudyn's static settling would evaluate the functions at a pseudo-time 0 ... 1 s).
+    wheels : {"prescribed", "constrained"}
+        How the massless wheels reach Exudyn with ``rail_input = "symbolic"`` in the linear
+        reading. "prescribed" (default): no wheel nodes; each spring's wheel end moves with the
+        rail in the spring's own force law, k (dp - s r) + d (dv - s r'), the undulations as
+        symbolic functions of time and their exact rates, the notches through the spring's
+        offset with the rate Newmark's method gives the constrained wheel (half the
+        coordinates: 18 and 3 constraints against 42 and 27 for the paper's car, about half the
+        time per step). "constrained": each wheel a point node held on the rail by coordinate
+        constraints (the reference; what the table input, the preloaded reading and the
+        coupled run always use). The two agree to the undulations' rate discretisation
+        (tests/test_fast_car_run.py).
     """
 
     sampling: str = choice(SAMPLINGS, default="wheel")
@@ -167,3 +182,4 @@ class RunOptions(Parameters):
     )
     stepping: str = choice(STEPPINGS, default="variable")
     rail_input: str = choice(RAIL_INPUTS, default="symbolic")
+    wheels: str = choice(WHEEL_MODELS, default="prescribed")
