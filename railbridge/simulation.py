@@ -293,20 +293,25 @@ def symbolic_offset(mbs: Any, item: int, terms: Sequence[HarmonicTerm]) -> Any:
     return function
 
 
-def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any) -> tuple[Any, Any]:
-    """The sum of the terms and of their time derivatives at the symbolic time ``t``."""
+def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any, scale: float) -> tuple[Any, Any]:
+    """``scale`` times the sum of the terms and of their time derivatives at the symbolic time
+    ``t`` (the scale folded into each amplitude: fewer nodes for Exudyn to evaluate)."""
     symbolic = exu.symbolic
     one, zero = symbolic.Real(1.0), symbolic.Real(0.0)
-    value, rate = zero, zero
+    value = rate = None
     for term in terms:
         angle = term.angular_frequency * t + term.phase
-        window = one
+        amplitude = scale * term.amplitude
+        sine = amplitude * symbolic.sin(angle)
+        cosine = amplitude * term.angular_frequency * symbolic.cos(angle)
         if math.isfinite(term.start):
-            window = window * symbolic.IfThenElse(t >= term.start, one, zero)
+            window = symbolic.IfThenElse(t >= term.start, one, zero)
+            sine, cosine = sine * window, cosine * window
         if math.isfinite(term.end):
-            window = window * symbolic.IfThenElse(t <= term.end, one, zero)
-        value = value + term.amplitude * symbolic.sin(angle) * window
-        rate = rate + term.amplitude * term.angular_frequency * symbolic.cos(angle) * window
+            window = symbolic.IfThenElse(t <= term.end, one, zero)
+            sine, cosine = sine * window, cosine * window
+        value = sine if value is None else value + sine
+        rate = cosine if rate is None else rate + cosine
     return value, rate
 
 
@@ -352,10 +357,11 @@ def symbolic_spring_input(
     ) -> Any:
         out = []
         for i, axis in enumerate(axes):
-            value, rate = _symbolic_terms(axis, t)
-            out.append(
-                stiffness[i] * (displacement[i] + s * value) + damping[i] * (velocity[i] + s * rate)
-            )
+            if not axis:  # Exudyn's own law on this axis
+                out.append(stiffness[i] * displacement[i] + damping[i] * velocity[i])
+                continue
+            value, rate = _symbolic_terms(axis, t, s)
+            out.append(stiffness[i] * (displacement[i] + value) + damping[i] * (velocity[i] + rate))
         return out
 
     function = CreateSymbolicUserFunction(mbs, force, "springForceUserFunction", item)
