@@ -18,6 +18,7 @@ import pytest
 
 from railbridge.scenario import load_scenario
 from railbridge.vehicles import RunOptions, run_on_rigid_deck, run_train
+from railbridge.vehicles.base import WheelSpec
 from railbridge.vehicles.rigid_deck import notch_rates, notch_window_grid, on_fine_grid
 
 CONTACT_FORCE_TOLERANCE = 0.005
@@ -183,6 +184,23 @@ def test_wheels_fall_back_to_constraints_where_they_must(car):
         assert run.metadata["wheels"] == "constrained"
     run = run_on_rigid_deck(car, irregularities, options=RunOptions(), **common)
     assert run.metadata["wheels"] == "prescribed"
+
+    @dataclasses.dataclass(frozen=True)
+    class SpareWheelCar(type(car)):
+        """A ninth wheel that no spring reaches: only a node can say it carries nothing."""
+
+        def wheels(self):
+            return super().wheels() + (WheelSpec("spare", (0.0, 0.0, 0.0), "left", 5),)
+
+        def suspensions(self):
+            return tuple(s for s in super().suspensions() if s.lower != "spare")
+
+    spare = run_on_rigid_deck(
+        SpareWheelCar(parameters=car.parameters), irregularities, options=RunOptions(), **common
+    )
+    assert spare.metadata["wheels"] == "constrained"
+    np.testing.assert_allclose(spare.vertical_force[:, :-1], run.vertical_force, rtol=1e-4)
+    assert np.all(spare.vertical_force[:, -1] == 0.0)
 
 
 def test_preloaded_run_has_no_sawtooth(car):

@@ -199,7 +199,7 @@ def build_vehicle(
         "prescribed": no wheel nodes, each spring's wheel end fixed at the wheel's reference
         position, for :func:`railbridge.simulation.symbolic_spring_input` to move it (a wheel is
         massless: its node only passes the spring's force to the rail). The bodies and springs
-        are the same; no spring may join two wheels.
+        are the same.
 
     Returns
     -------
@@ -253,11 +253,6 @@ def build_vehicle(
     wheel_springs: dict[str, list[tuple[str, float]]] = {}
     for spring in vehicle.suspensions():
         point = origin_vector + np.asarray(spring.position)
-        if prescribed and spring.upper not in body_objects and spring.lower not in body_objects:
-            raise ParameterError(
-                f"suspension {spring.name!r} joins two wheels ({spring.upper!r}, "
-                f"{spring.lower!r}): it needs wheels = 'constrained'"
-            )
 
         def item(name: str, point: np.ndarray = point) -> tuple[Any, list[float]]:
             if name in body_objects:

@@ -534,17 +534,17 @@ def _body_motions(
 
 
 def _can_prescribe(vehicle: VehicleType, options: RunOptions) -> bool:
-    """Whether the run may model the wheels as prescribed ends of their springs: asked for, no
-    spring joining two wheels, and a vertical stiffness in every spring at a wheel (a notch
-    enters it as the equivalent offset n + (d / k) n')."""
+    """Whether the run may model the wheels as prescribed ends of their springs: asked for,
+    every wheel the end of a spring (a wheel with none carries no force, which only its node
+    can say), and a vertical stiffness in every spring at a wheel (a notch enters it as the
+    equivalent offset of n + (d / k) n')."""
     if options.wheels != "prescribed":
         return False
     wheels = {w.name for w in vehicle.wheels()}
-    for spring in vehicle.suspensions():
-        ends = {spring.upper, spring.lower} & wheels
-        if len(ends) == 2 or (ends and not spring.stiffness[2] > 0.0):
-            return False
-    return True
+    attached = {s.lower for s in vehicle.suspensions() if s.lower in wheels}
+    if attached != wheels:
+        return False
+    return all(s.stiffness[2] > 0.0 for s in vehicle.suspensions() if s.lower in wheels)
 
 
 def notch_rates(values: np.ndarray, grid: np.ndarray, step: float, initial: float) -> np.ndarray:
@@ -581,10 +581,14 @@ def _notch_spring_offsets(
 ) -> list[tuple[int, str, np.ndarray]]:
     """The offset of each spring at a prescribed wheel (n_steps + 1, 3) [m]: the wheel's notch
     n = -depth and its rate n' as the one vertical offset -s (n + (d_z / k_z) n') that gives the
-    spring k_z (dp_z + s n) + d_z (dv_z + s n'); n' the rate Newmark's method gives the held
-    wheel of the constrained model (:func:`notch_rates`), zero where the wheel is off its notch
-    at this step and the one before (the rate's remaining alternation, rounding-off size on the
-    paper's notches, left out: the offset is then set only around the impacts)."""
+    spring k_z (dp_z + s n) + d_z (dv_z + s n').
+
+    n' is the rate Newmark's method gives a held node over each pulse (:func:`notch_rates`),
+    from rest at the step before it through the step after it, and zero elsewhere: what the
+    constrained wheel has when the pulse spans whole steps (as the default step makes it: the
+    rate left after a pulse is then 2e-11 of its peak); otherwise the held node keeps a rate
+    after the pulse, alternating from step to step, which the prescribed wheel has not. The
+    offset is then set only around the impacts."""
     visited = np.arange(steps + 1) if grid is None else np.asarray(grid)
     laws = {s.name: s for s in vehicle.suspensions()}
     inputs = []
@@ -593,9 +597,14 @@ def _notch_spring_offsets(
         if not notch.any():
             continue
         on_grid = notch[visited]
-        rate = notch_rates(on_grid, visited, step, (notch[1] - notch[0]) / step)
-        off = np.concatenate(([on_grid[0] == 0.0], (on_grid[1:] == 0.0) & (on_grid[:-1] == 0.0)))
-        rate[off] = 0.0
+        rate = np.zeros(on_grid.size)
+        nonzero = on_grid != 0.0
+        firsts = np.flatnonzero(nonzero & ~np.concatenate(([False], nonzero[:-1])))
+        lasts = np.flatnonzero(nonzero & ~np.concatenate((nonzero[1:], [False])))
+        for first, last in zip(firsts.tolist(), lasts.tolist(), strict=True):
+            begin, stop = max(first - 1, 0), min(last + 2, on_grid.size)
+            initial = 0.0 if first > 0 else (notch[1] - notch[0]) / step
+            rate[begin:stop] = notch_rates(on_grid[begin:stop], visited[begin:stop], step, initial)
         for spring, sign in attached:
             law = laws[spring]
             offset = np.zeros((steps + 1, 3))

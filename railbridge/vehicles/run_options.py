@@ -160,13 +160,15 @@ class RunOptions(Parameters):
     wheels : {"prescribed", "constrained"}
         How the massless wheels reach Exudyn with ``rail_input = "symbolic"`` in the linear
         reading. "prescribed" (default): no wheel nodes; each spring's wheel end moves with the
-        rail in the spring's own force law, k (dp - s r) + d (dv - s r'), the undulations as
+        rail in the spring's own force law, k (dp + s r) + d (dv + s r'), the undulations as
         symbolic functions of time and their exact rates, the notches through the spring's
-        offset with the rate Newmark's method gives the constrained wheel (half the
-        coordinates: 18 and 3 constraints against 42 and 27 for the paper's car, about half the
-        time per step). "constrained": each wheel a point node held on the rail by coordinate
-        constraints (the reference; what the table input, the preloaded reading and the
-        coupled run always use). The two agree to the undulations' rate discretisation
+        offset with the rate Newmark's method gives a held wheel over each pulse (18
+        coordinates and 3 constraints against 42 and 27 for the paper's car: about a quarter
+        less time per step). "constrained": each wheel a point node held on the rail by
+        coordinate constraints (the reference; what tabulated rails (random tracks, measured
+        profiles, ``rail_input = "table"``), the preloaded reading and the coupled run always
+        use, and the run's choice when a wheel has no spring or a spring at a wheel no vertical
+        stiffness). The two agree to the discretisation of the wheel's rate
         (tests/test_fast_car_run.py).
     """
 
