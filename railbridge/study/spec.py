@@ -77,7 +77,7 @@ magnitude of the table column named ``quantity`` itself (``"bounce force amplitu
 STUDY_DEFAULTS = {"passage.bridge_model": "modal"}
 """What a study sets on every scenario unless its [fixed], [grid] or [[list]] sets it: the modal
 bridge, within 0.4 % of the FE bridge on every Table 4 history of the paper's cases and two and a
-half times faster per scenario (0.23-0.30 s against 0.60-0.69 s on paper-n5;
+half times faster per scenario (0.23-0.31 s against 0.60-1.03 s on paper-n5;
 scripts/benchmark.py measures both). The FE bridge stays the
 reference, one line away: ``passage.bridge_model = "fe"`` in [fixed]."""
 
