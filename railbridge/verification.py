@@ -506,6 +506,10 @@ MODAL_TOLERANCE = 0.005
 CAR_RUN_TOLERANCE = 0.005
 """The fast car run against the 0.25 ms fixed-step reference, contact forces relative to their
 peak (issue 10's 0.5 %)."""
+PRESCRIBED_WHEELS_TOLERANCE = 1e-4
+"""The wheels as their springs' moved ends against wheel nodes held by constraints, the same fine
+step, contact forces relative to the largest dynamic one (tests/test_fast_car_run.py: two
+discretisations of the same wheel velocity)."""
 
 
 def _chain_checks() -> tuple[list[Check], dict]:
@@ -576,6 +580,34 @@ def _chain_checks() -> tuple[list[Check], dict]:
                 key=lambda check: check.error,
             )
             checks.append(worst)
+    # the two wheel models at the same fine step, on the symbolic rails
+    fixed = {
+        wheels: run_train(
+            scenario.train,
+            scenario.irregularities,
+            options=dataclasses.replace(options, stepping="fixed", wheels=wheels),
+            **arguments,
+        ).runs[0]
+        for wheels in ("prescribed", "constrained")
+    }
+    prescribed, constrained = fixed["prescribed"], fixed["constrained"]
+    for kind in ("vertical_force", "lateral_force"):
+        static = constrained.static_vertical_force if kind == "vertical_force" else 0.0
+        reference = getattr(constrained, kind) - static
+        compared = getattr(prescribed, kind) - static
+        index = np.unravel_index(np.argmax(np.abs(reference)), reference.shape)
+        checks.append(
+            Check(
+                f"prescribed against constrained wheels, 0.25 ms: dynamic {kind.replace('_', ' ')} "
+                f"(all wheels, relative to the largest)",
+                float(compared[index]),
+                float(reference[index]),
+                "N",
+                float(np.abs(compared - reference).max() / np.abs(reference).max()),
+                PRESCRIBED_WHEELS_TOLERANCE,
+                "of peak",
+            )
+        )
     return checks, curves
 
 
