@@ -40,6 +40,7 @@ __all__ = [
     "HarmonicTerm",
     "NewmarkRates",
     "System",
+    "held_rates",
     "input_schedule",
     "newmark_rates",
     "add_node_sensor",
@@ -273,20 +274,12 @@ def symbolic_offset(mbs: Any, item: int, terms: Sequence[HarmonicTerm]) -> Any:
     """
     from exudyn.advancedUtilities import CreateSymbolicUserFunction
 
-    symbolic = exu.symbolic
-    one, zero = symbolic.Real(1.0), symbolic.Real(0.0)
     fixed = tuple(terms)
 
     def offset(main_system: Any, t: Any, item_number: Any, parameter: Any) -> Any:
-        total = parameter
-        for term in fixed:
-            value = term.amplitude * symbolic.sin(term.angular_frequency * t + term.phase)
-            if math.isfinite(term.start):
-                value = value * symbolic.IfThenElse(t >= term.start, one, zero)
-            if math.isfinite(term.end):
-                value = value * symbolic.IfThenElse(t <= term.end, one, zero)
-            total = total + value
-        return total
+        if not fixed:
+            return parameter
+        return parameter + _symbolic_terms(fixed, t, 1.0)[0]
 
     function = CreateSymbolicUserFunction(mbs, offset, "offsetUserFunction", item)
     mbs.SetObjectParameter(item, "offsetUserFunction", function)
@@ -315,18 +308,16 @@ def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any, scale: float) -> tupl
     return value, rate
 
 
-def symbolic_spring_input(
-    mbs: Any, item: int, terms: Sequence[Sequence[HarmonicTerm]], sign: float
-) -> Any:
-    """Give a Cartesian spring-damper one end moved by prescribed harmonic displacements.
+def symbolic_spring_input(mbs: Any, item: int, terms: Sequence[Sequence[HarmonicTerm]]) -> Any:
+    """Give a Cartesian spring-damper its second end moved by prescribed harmonic displacements.
 
-    Its force becomes k (dp - offset + s r(t)) + d (dv + s r'(t)) per axis, r the sum of each
-    axis's terms and r' its time derivative, s = ``sign`` (+1 when the moved end is the
-    spring's second marker, whose displacement adds to dp = p_1 - p_0; -1 for the first): the
-    force of the same spring whose end were a node held at that motion, with no node, no
-    constraint and no Python per step. An Exudyn symbolic ``springForceUserFunction``; the
-    spring's ``offset`` parameter (what a pre-step function sets) still acts as in Exudyn's own
-    law (Exudyn passes the function dp - offset as its displacement).
+    Its force becomes k (dp - offset + r(t)) + d (dv + r'(t)) per axis, r the sum of each
+    axis's terms and r' its time derivative (the second end's displacement adds to
+    dp = p_1 - p_0): the force of the same spring whose end were a node held at that motion,
+    with no node, no constraint and no Python per step. An Exudyn symbolic
+    ``springForceUserFunction``; the spring's ``offset`` parameter (what a pre-step function
+    sets) still acts as in Exudyn's own law (Exudyn passes the function dp - offset as its
+    displacement).
 
     Parameters
     ----------
@@ -343,7 +334,6 @@ def symbolic_spring_input(
     axes = tuple(tuple(axis) for axis in terms)
     if len(axes) != 3:
         raise ValueError(f"terms must be given for the three axes, got {len(axes)}")
-    s = float(sign)
 
     def force(
         main_system: Any,
@@ -360,7 +350,7 @@ def symbolic_spring_input(
             if not axis:  # Exudyn's own law on this axis
                 out.append(stiffness[i] * displacement[i] + damping[i] * velocity[i])
                 continue
-            value, rate = _symbolic_terms(axis, t, s)
+            value, rate = _symbolic_terms(axis, t, 1.0)
             out.append(stiffness[i] * (displacement[i] + value) + damping[i] * (velocity[i] + rate))
         return out
 
@@ -540,6 +530,32 @@ def newmark_rates(
     np.cumsum(accelerations, axis=0, out=accelerations)
     accelerations[odd] *= -1.0
     return rates, accelerations
+
+
+def held_rates(
+    values: np.ndarray, steps: np.ndarray, time_step: float, initial: float
+) -> np.ndarray:
+    """The rate Newmark's average-acceleration method gives a coordinate held at ``values`` on
+    visited steps of a variable-step run: v_j+1 = 2 (u_j+1 - u_j) / h_j - v_j from ``initial``
+    (the velocity relation of :func:`newmark_rates`, there on a uniform step), summed at once
+    with alternating signs; what a node held by a constraint has.
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        (n_visited,) the coordinate at the visited steps [m].
+    steps : numpy.ndarray
+        (n_visited,) the visited step numbers [-].
+    time_step : float
+        The step the step numbers count [s].
+    initial : float
+        The rate at the first visited step [m/s].
+    """
+    terms = np.empty(values.size)
+    terms[0] = initial
+    terms[1:] = 2.0 * np.diff(values) / (time_step * np.diff(steps))
+    signs = np.where(np.arange(values.size) % 2 == 0, 1.0, -1.0)
+    return signs * np.cumsum(signs * terms)
 
 
 @dataclass(frozen=True)

@@ -593,19 +593,14 @@ def _chain_checks() -> tuple[list[Check], dict]:
     prescribed, constrained = fixed["prescribed"], fixed["constrained"]
     for kind in ("vertical_force", "lateral_force"):
         static = constrained.static_vertical_force if kind == "vertical_force" else 0.0
-        reference = getattr(constrained, kind) - static
-        compared = getattr(prescribed, kind) - static
-        index = np.unravel_index(np.argmax(np.abs(reference)), reference.shape)
         checks.append(
-            Check(
+            _of_peak(
                 f"prescribed against constrained wheels, 0.25 ms: dynamic {kind.replace('_', ' ')} "
                 f"(all wheels, relative to the largest)",
-                float(compared[index]),
-                float(reference[index]),
+                (getattr(prescribed, kind) - static).ravel(),
+                (getattr(constrained, kind) - static).ravel(),
                 "N",
-                float(np.abs(compared - reference).max() / np.abs(reference).max()),
                 PRESCRIBED_WHEELS_TOLERANCE,
-                "of peak",
             )
         )
     return checks, curves

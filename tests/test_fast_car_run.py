@@ -17,9 +17,10 @@ import numpy as np
 import pytest
 
 from railbridge.scenario import load_scenario
+from railbridge.simulation import held_rates
 from railbridge.vehicles import RunOptions, run_on_rigid_deck, run_train
 from railbridge.vehicles.base import WheelSpec
-from railbridge.vehicles.rigid_deck import notch_rates, notch_window_grid, on_fine_grid
+from railbridge.vehicles.rigid_deck import notch_window_grid, on_fine_grid
 
 CONTACT_FORCE_TOLERANCE = 0.005
 """The issue's target: contact forces within 0.5 % of the fine-step reference, peak-normalised
@@ -243,13 +244,13 @@ def test_fine_grid_interpolation_is_exact_for_cubics():
     np.testing.assert_allclose(out[outside], values[outside], atol=1e-11 * np.abs(cubic).max())
 
 
-def test_notch_rates_are_newmarks_relation_step_by_step():
+def test_held_rates_are_newmarks_relation_step_by_step():
     """The alternating-sign sum against v_j+1 = 2 (u_j+1 - u_j) / h_j - v_j in a loop, on a
     variable grid; and a 1 - cos dip sampled whole leaves no rate after it."""
     rng = np.random.default_rng(3)
     grid = np.cumsum(np.concatenate(([0], rng.integers(1, 6, size=60))))
     values = rng.normal(size=grid.size)
-    rates = notch_rates(values, grid, 2.5e-4, 0.7)
+    rates = held_rates(values, grid, 2.5e-4, 0.7)
     expected = [0.7]
     for j in range(grid.size - 1):
         h = 2.5e-4 * (grid[j + 1] - grid[j])
@@ -257,5 +258,5 @@ def test_notch_rates_are_newmarks_relation_step_by_step():
     np.testing.assert_allclose(rates, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
     steps = np.arange(40)
     dip = np.where(steps <= 10, 0.5 * (1.0 - np.cos(2.0 * np.pi * steps / 10)), 0.0)
-    after = notch_rates(dip, steps, 1.0, 0.0)[11:]
+    after = held_rates(dip, steps, 1.0, 0.0)[11:]
     assert np.abs(after).max() < 1e-12

@@ -98,9 +98,9 @@ class VehicleSystem:
     gravity_loads : tuple
         Exudyn loads carrying the bodies' weights.
     wheel_springs : dict
-        With prescribed wheels (``build_vehicle(..., wheels="prescribed")``): the suspensions
-        with an end at each wheel, by wheel name, each as (suspension name, sign): +1 when the
-        wheel is the spring's second end, -1 when its first. Empty with constrained wheels.
+        With prescribed wheels (``build_vehicle(..., wheels="prescribed")``): the names of the
+        suspensions whose lower (second) end is each wheel, by wheel name (a suspension's upper
+        end is always a body: :meth:`VehicleType.check`). Empty with constrained wheels.
     """
 
     vehicle: VehicleType
@@ -113,7 +113,7 @@ class VehicleSystem:
     wheel_constraints: dict[tuple[str, str], Any]
     suspension_objects: dict[str, Any]
     gravity_loads: tuple[Any, ...]
-    wheel_springs: dict[str, tuple[tuple[str, float], ...]] = field(default_factory=dict)
+    wheel_springs: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
     def held_coordinates(self, mbs: Any) -> list[int]:
         """Global ODE2 indices of every coordinate held by a constraint (wheels, held body DOFs)."""
@@ -250,7 +250,7 @@ def build_vehicle(
             )
 
     suspension_objects = {}
-    wheel_springs: dict[str, list[tuple[str, float]]] = {}
+    wheel_springs: dict[str, list[str]] = {}
     for spring in vehicle.suspensions():
         point = origin_vector + np.asarray(spring.position)
 
@@ -272,10 +272,8 @@ def build_vehicle(
             damping=list(spring.damping),
         )
         suspension_objects[spring.name] = created
-        if prescribed:
-            for end, sign in ((spring.upper, -1.0), (spring.lower, 1.0)):
-                if end not in body_objects:
-                    wheel_springs.setdefault(end, []).append((spring.name, sign))
+        if prescribed and spring.lower not in body_objects:
+            wheel_springs.setdefault(spring.lower, []).append(spring.name)
     return VehicleSystem(
         vehicle=vehicle,
         origin=tuple(float(v) for v in origin_vector),  # type: ignore[arg-type]

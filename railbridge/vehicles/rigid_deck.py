@@ -49,6 +49,7 @@ from ..simulation import (
     HarmonicTerm,
     add_node_sensor,
     add_object_sensor,
+    held_rates,
     new_system,
     newmark_settings,
     read_sensor,
@@ -485,16 +486,16 @@ def _set_initial_state(
 def _wheel_forces(
     vehicle: VehicleType,
     constraint_sensors: dict[tuple[str, str], int],
-    spring_sensors: dict[str, tuple[tuple[int, float], ...]],
+    spring_sensors: dict[str, tuple[int, ...]],
     stored: Any,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The rail's dynamic vertical and lateral forces on each wheel (n_times, n_wheels) [N]:
     from its constraints' forces (constrained wheels), or, a wheel being massless, from the
-    springs at it (prescribed wheels: s f of each, f the spring's law, which pulls the spring's
-    second end by -f and its first by +f)."""
+    springs at it (prescribed wheels: the sum of their laws f, each pulling its second end, the
+    wheel, by -f)."""
     names = tuple(w.name for w in vehicle.wheels())
     if spring_sensors:
-        forces = [sum(sign * stored(sensor) for sensor, sign in spring_sensors[n]) for n in names]
+        forces = [sum(stored(sensor) for sensor in spring_sensors[n]) for n in names]
         return (
             np.column_stack([force[:, 2] for force in forces]),
             np.column_stack([force[:, 1] for force in forces]),
@@ -547,29 +548,6 @@ def _can_prescribe(vehicle: VehicleType, options: RunOptions) -> bool:
     return all(s.stiffness[2] > 0.0 for s in vehicle.suspensions() if s.lower in wheels)
 
 
-def notch_rates(values: np.ndarray, grid: np.ndarray, step: float, initial: float) -> np.ndarray:
-    """The rate Newmark's average-acceleration method gives a coordinate held at ``values`` on
-    the visited steps: v_j+1 = 2 (u_j+1 - u_j) / h_j - v_j, from ``initial``, summed at once
-    with alternating signs (what a constrained wheel's node has; Exudyn's own relation).
-
-    Parameters
-    ----------
-    values : numpy.ndarray
-        (n_visited,) the coordinate at the visited steps [m].
-    grid : numpy.ndarray
-        (n_visited,) the visited step numbers [-].
-    step : float
-        The fine step [s].
-    initial : float
-        The rate at the first visited step [m/s].
-    """
-    terms = np.empty(values.size)
-    terms[0] = initial
-    terms[1:] = 2.0 * np.diff(values) / (step * np.diff(grid))
-    signs = np.where(np.arange(values.size) % 2 == 0, 1.0, -1.0)
-    return signs * np.cumsum(signs * terms)
-
-
 def _notch_spring_offsets(
     vehicle: VehicleType,
     system: Any,
@@ -580,10 +558,11 @@ def _notch_spring_offsets(
     steps: int,
 ) -> list[tuple[int, str, np.ndarray]]:
     """The offset of each spring at a prescribed wheel (n_steps + 1, 3) [m]: the wheel's notch
-    n = -depth and its rate n' as the one vertical offset -s (n + (d_z / k_z) n') that gives the
-    spring k_z (dp_z + s n) + d_z (dv_z + s n').
+    n = -depth and its rate n' as the one vertical offset -(n + (d_z / k_z) n') that gives the
+    spring k_z (dp_z + n) + d_z (dv_z + n').
 
-    n' is the rate Newmark's method gives a held node over each pulse (:func:`notch_rates`),
+    n' is the rate Newmark's method gives a held node over each pulse
+    (:func:`railbridge.simulation.held_rates`),
     from rest at the step before it through the step after it, and zero elsewhere: what the
     constrained wheel has when the pulse spans whole steps (as the default step makes it: the
     rate left after a pulse is then 2e-11 of its peak); otherwise the held node keeps a rate
@@ -604,11 +583,11 @@ def _notch_spring_offsets(
         for first, last in zip(firsts.tolist(), lasts.tolist(), strict=True):
             begin, stop = max(first - 1, 0), min(last + 2, on_grid.size)
             initial = 0.0 if first > 0 else (notch[1] - notch[0]) / step
-            rate[begin:stop] = notch_rates(on_grid[begin:stop], visited[begin:stop], step, initial)
-        for spring, sign in attached:
+            rate[begin:stop] = held_rates(on_grid[begin:stop], visited[begin:stop], step, initial)
+        for spring in attached:
             law = laws[spring]
             offset = np.zeros((steps + 1, 3))
-            offset[visited, 2] = -sign * (on_grid + law.damping[2] / law.stiffness[2] * rate)
+            offset[visited, 2] = -(on_grid + law.damping[2] / law.stiffness[2] * rate)
             inputs.append((system.suspension_objects[spring], "offset", offset))
     return inputs
 
@@ -689,21 +668,19 @@ def run_on_rigid_deck(
         else {}
     )
     constraint_sensors: dict[tuple[str, str], int] = {}
-    spring_sensors: dict[str, tuple[tuple[int, float], ...]] = {}
+    spring_sensors: dict[str, tuple[int, ...]] = {}
     if wheels == "prescribed":
         objects = system.suspension_objects
         functions = [
             symbolic_spring_input(
-                mbs, objects[spring], ([], terms[(name, "y")], terms[(name, "z")]), sign
+                mbs, objects[spring], ([], terms[(name, "y")], terms[(name, "z")])
             )
             for name, springs in system.wheel_springs.items()
-            for spring, sign in springs
+            for spring in springs
         ]
         inputs = _notch_spring_offsets(vehicle, system, depths, grid, step=step, steps=steps)
         spring_sensors = {
-            name: tuple(
-                (add_object_sensor(mbs, objects[spring], "force"), sign) for spring, sign in springs
-            )
+            name: tuple(add_object_sensor(mbs, objects[spring], "force") for spring in springs)
             for name, springs in system.wheel_springs.items()
         }
     else:

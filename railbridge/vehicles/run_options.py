@@ -160,7 +160,7 @@ class RunOptions(Parameters):
     wheels : {"prescribed", "constrained"}
         How the massless wheels reach Exudyn with ``rail_input = "symbolic"`` in the linear
         reading. "prescribed" (default): no wheel nodes; each spring's wheel end moves with the
-        rail in the spring's own force law, k (dp + s r) + d (dv + s r'), the undulations as
+        rail in the spring's own force law, k (dp + r) + d (dv + r'), the undulations as
         symbolic functions of time and their exact rates, the notches through the spring's
         offset with the rate Newmark's method gives a held wheel over each pulse (18
         coordinates and 3 constraints against 42 and 27 for the paper's car: about a quarter
