@@ -634,8 +634,10 @@ def _passage(
     note: _Notes,
     envelopes: bool,
     keep_response: bool = True,
+    moving: MovingLoads | None = None,
 ) -> Passage:
-    moving = _moving_loads(scenario, train_run, load_model, step)
+    if moving is None:
+        moving = _moving_loads(scenario, train_run, load_model, step)
     note(
         f"bridge passage: {moving.number_of_times - 1} steps of {step:.3g} s, "
         f"{moving.number_of_loads} moving loads ({load_model}, "
@@ -847,10 +849,35 @@ def run_scenario(
         beam is not None or chain_fe(scenario) or chain_fe(comparison_scenario)
     )
 
+    own_loads: list[tuple[TrainRun, MovingLoads]] = []
+
+    def moving_loads(run: TrainRun, model: str) -> MovingLoads:
+        """A load model's loads of a run; the scenario's own computed once a run: its passage
+        on the comparison's bridge model and its own passage take the same (bridge models
+        do not change a passage's loads)."""
+        if model != load_model:
+            return _moving_loads(scenario, run, model, step)
+        for known, loads in own_loads:
+            if known is run:
+                return loads
+        loads = _moving_loads(scenario, run, model, step)
+        own_loads.append((run, loads))
+        return loads
+
     def comparison(run: TrainRun, model: str) -> Passage:
         note(f"the {'other ' if model == other else ''}load model ({model}, {compared_on}) ...")
         passage = _passage(
-            comparison_scenario, run, beam, modes, damping, step, model, note, False, False
+            comparison_scenario,
+            run,
+            beam,
+            modes,
+            damping,
+            step,
+            model,
+            note,
+            False,
+            False,
+            moving=moving_loads(run, model),
         )
         note("  done", timed=True)
         # its result alone: the loads are the largest part of it (23 MB for the paper's wheels)
@@ -868,8 +895,18 @@ def run_scenario(
         alternative, comparison_base = comparisons(train_run)
     # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
     passage = _passage(
-        scenario, train_run, beam, modes, damping, step, load_model, note, envelopes and not coupled
+        scenario,
+        train_run,
+        beam,
+        modes,
+        damping,
+        step,
+        load_model,
+        note,
+        envelopes and not coupled,
+        moving=moving_loads(train_run, load_model),
     )
+    own_loads.clear()  # the passage holds them
     note("  done", timed=True)
     uncoupled = coupling = uncoupled_carbody = None
     if coupled:

@@ -60,6 +60,27 @@ def test_the_comparison_on_the_modal_bridge_is_the_modal_runs():
             assert run.load_model_difference()[quantity][key] == pytest.approx(value, rel=1e-12)
 
 
+def test_the_scenarios_own_loads_are_made_once_for_both_bridge_models(monkeypatch):
+    """The comparison's condensed passage on the modal bridge and the FE passage take the same
+    loads: built once (the wheels once too), and equal to those built anew."""
+    import railbridge.analysis as analysis
+
+    built = []
+    original = analysis._moving_loads
+
+    def counted(scenario, train_run, load_model, step):
+        built.append(load_model)
+        return original(scenario, train_run, load_model, step)
+
+    monkeypatch.setattr(analysis, "_moving_loads", counted)
+    scenario = load_scenario("paper-n5")
+    run = run_scenario(scenario, compare_load_models=True, comparison_bridge_model="modal")
+    assert sorted(built) == ["condensed", "wheels"]
+    fresh = original(scenario, run.train_run, "condensed", run.passage.response.time_step)
+    for name in ("time", "position", "eccentricity", "height", "loads"):
+        np.testing.assert_array_equal(getattr(run.passage.moving_loads, name), getattr(fresh, name))
+
+
 def test_a_bad_comparison_bridge_model_is_refused():
     with pytest.raises(ParameterError, match="comparison_bridge_model.*'fe', 'modal'"):
         run_scenario(load_scenario("paper-n5"), comparison_bridge_model="shell")

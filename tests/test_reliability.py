@@ -35,6 +35,7 @@ from railbridge.irregularities import load_irregularities
 from railbridge.parameters import load_published, models_directory
 from railbridge.scenario import load_scenario
 from railbridge.study import ScenarioStore, study_spec, sweep
+from railbridge.study.executors import LocalPool, start_worker
 from railbridge.study.spec import load_spec, table_columns
 from railbridge.vehicles.registry import load_vehicle
 from railbridge.vehicles.train import load_train
@@ -608,6 +609,27 @@ def test_a_damaged_store_record_is_computed_again(tmp_path):
     again = sweep(spec, output=tmp_path / "out", processes=1, progress=False)
     assert again.computed == 2 and again.cached == 0
     assert again == first
+
+
+def test_a_pool_worker_freezes_its_objects_when_it_exits():
+    # the local pool's initializer registers gc.freeze at exit (atexit runs last-registered
+    # first: the probe registered before it reads the count after it); and the pool uses it
+    code = (
+        "import atexit, gc, os\n"
+        "from railbridge.study.executors import LocalPool, start_worker\n"
+        "atexit.register(lambda: print('frozen', gc.get_freeze_count(), flush=True))\n"
+        "start_worker(os.getppid())\n"
+        "objects = [[i] for i in range(1000)]\n"
+    )
+    output = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True
+    )
+    assert int(output.stdout.split()[-1]) >= 1000
+    pool = LocalPool(1)
+    try:
+        assert pool._executor._initializer is start_worker
+    finally:
+        pool.close(wait=True)
 
 
 def test_workers_leave_when_their_parent_is_gone():

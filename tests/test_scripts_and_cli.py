@@ -178,3 +178,31 @@ def test_benchmark_script_quick(load_script):
     for key in ("bridge_steps_per_s", "full_run_s", "railbridge_run_s", "car_steps_per_s"):
         assert figures[key] > 0, key
     assert figures["sweep"]["processes"] >= 1 and figures["sweep"]["all_cores_per_minute"] > 0
+
+
+def test_saved_figures_are_matplotlibs_pixels_as_rgb(tmp_path):
+    # save_figure draws with Agg itself and writes RGB: the same pixels as matplotlib's own
+    # savefig at the same resolution (second method), without its alpha channel
+    import numpy as np
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    from railbridge.output.figures import DPI, save_figure, stacked_panels
+
+    def drawn() -> Figure:
+        figure = Figure(figsize=(6.0, 4.0))
+        axes = stacked_panels(figure, 2)
+        t = np.linspace(0.0, 1.0, 500)
+        axes[0].plot(t, np.sin(20 * t), lw=0.8)
+        axes[1].fill_between(t, -t, t, alpha=0.4)
+        figure.suptitle("a title")
+        return figure
+
+    ours = save_figure(drawn(), tmp_path / "ours.png")
+    drawn().savefig(tmp_path / "theirs.png", dpi=DPI, format="png")
+    mine, theirs = Image.open(ours), Image.open(tmp_path / "theirs.png")
+    assert mine.mode == "RGB" and theirs.mode == "RGBA"
+    assert mine.size == theirs.size == (6 * DPI, 4 * DPI)
+    assert np.all(np.asarray(theirs)[..., 3] == 255)
+    assert np.array_equal(np.asarray(mine), np.asarray(theirs)[..., :3])
+    assert mine.info["dpi"] == theirs.info["dpi"]  # pixels a metre, as matplotlib writes

@@ -41,10 +41,26 @@ figure's time in the encoder; the files are about 1.5 times larger)."""
 
 
 def save_figure(figure: Figure, path: str | Path) -> Path:
-    """Save a figure as PNG, atomically; returns the path."""
+    """Save a figure as PNG, atomically; returns the path.
+
+    Drawn by Agg at :data:`DPI` and written as RGB: the figures are opaque (a white face), and
+    the alpha channel ``savefig`` writes is a quarter of the data the PNG encoder filters and
+    compresses (measured: the histories' figure 91 ms RGBA against 64 ms RGB, the same
+    pixels)."""
+    from matplotlib import __version__ as matplotlib_version
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from PIL import Image, PngImagePlugin
+
+    figure.set_dpi(DPI)
+    canvas = FigureCanvasAgg(figure)
+    canvas.draw()
+    width, height = canvas.get_width_height()
+    image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw", "RGBA", 0, 1)
+    text = PngImagePlugin.PngInfo()
+    text.add_text("Software", f"Matplotlib version{matplotlib_version}, https://matplotlib.org/")
     with atomic_path(path) as temporary:
-        figure.savefig(
-            temporary, dpi=DPI, format="png", pil_kwargs={"compress_level": PNG_COMPRESSION}
+        image.convert("RGB").save(
+            temporary, format="png", compress_level=PNG_COMPRESSION, dpi=(DPI, DPI), pnginfo=text
         )
     return Path(path)
 
