@@ -129,7 +129,7 @@ def _run(args: argparse.Namespace) -> int:
     # the folder is written from the run's results: the deck's full response (25 MB on the
     # paper's FE bridge) is let go before the figures bring matplotlib in
     run = dataclasses.replace(run, passage=dataclasses.replace(run.passage, response=None))
-    summary = write_results(run, output, report=not args.no_report)
+    summary = write_results(run, output, report=not args.no_report, fork=args.own_process)
     written = [*(() if args.no_report else ("report.md",)), *RESULT_FILES, *summary["figures"]]
     print(format_summary(summary))
     print(f"Written: {output}/ ({', '.join(dict.fromkeys(written))})")
@@ -507,10 +507,15 @@ def _configure_logging(quiet: bool) -> logging.Handler:
     return handler
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, *, own_process: bool = False) -> int:
     """Entry point of the ``railbridge`` command; returns the exit status (:data:`EXIT_DONE`,
-    :data:`EXIT_FAILED_SCENARIOS`, :data:`EXIT_BAD_INPUT`, :data:`EXIT_INTERRUPTED`)."""
+    :data:`EXIT_FAILED_SCENARIOS`, :data:`EXIT_BAD_INPUT`, :data:`EXIT_INTERRUPTED`).
+
+    ``own_process``: the process is the command's own (:func:`console`), so that ``run`` may
+    draw half of its figures in a fork of it (:mod:`railbridge.output.forked`); a call from
+    other code (a test, a notebook) draws them all in its own process."""
     args = _parser().parse_args(argv)
+    args.own_process = own_process
     handler = _configure_logging(args.quiet)
     try:
         return int(args.handler(args))
@@ -558,7 +563,7 @@ def console() -> None:
     objects left in reference cycles at the exit are not finalized (Python does not promise
     that either): every command has written and renamed its files before it returns."""
     gc.set_threshold(GC_FIRST_THRESHOLD, *gc.get_threshold()[1:])
-    status = main()
+    status = main(own_process=True)
     gc.freeze()
     sys.exit(status)
 

@@ -38,8 +38,10 @@ that every process imports it as from an installation.
   line, the ten HSLM-A trains over the speed range in 1 km/h steps on all cores: its wall time
   and the core time per passage;
 - ``railbridge_run_s``: ``railbridge run paper-n5`` as a command in a fresh process (imports,
-  both load models, the results folder with its figures, the report), wall time, and
-  ``railbridge_run_peak_memory_mb`` its peak resident memory;
+  both load models, the results folder with its figures, half of them drawn by a fork of it,
+  the report), wall time, and ``railbridge_run_peak_memory_mb`` its peak resident memory, the
+  command's process and its figure process together (``railbridge_run_memory_mb``: the parts
+  and an upper bound, :func:`command_run`);
 - ``sweep``: sweep throughput (full scenarios per minute, eight cars and the bridge, the study's
   default bridge, pool start-up included) of 12 scenarios on one process and on all cores, and
   the speed-up; ``long_sweep_all_cores_per_minute`` the same for 48 scenarios on all cores (the
@@ -252,31 +254,79 @@ def single_moving_force(scenario: Any, repeat: int) -> dict[str, Any] | None:
     }
 
 
-def command_run(repeat: int) -> tuple[float, float]:
-    """``railbridge run paper-n5`` in a fresh process: median wall time [s], peak memory [MB]."""
-    walls, memory = [], []
+def command_run(repeat: int) -> tuple[float, dict[str, float]]:
+    """``railbridge run paper-n5`` in a fresh process: median wall time [s] of ``repeat`` runs,
+    and the peak resident memory [MB] of one more run, measured apart (its sampling takes CPU):
+
+    - ``command``: the command's process, its own peak (``getrusage``);
+    - ``figure_process``: the largest private memory (``Private_Clean + Private_Dirty`` of
+      ``/proc/<pid>/smaps_rollup``, sampled every 2 ms) of the child it forks for half of its
+      figures (:mod:`railbridge.output.forked`); the pages it shares with its parent are counted
+      once, in the parent's;
+    - ``total``: the larger of the command's peak (its run, before any child) and the largest
+      sum of the two processes sampled at the same moment: the resident memory of the run;
+    - ``bound``: the two peaks added, an upper bound whatever their moments.
+    """
+    walls = []
     for _ in range(repeat):
         with tempfile.TemporaryDirectory(prefix="railbridge-benchmark-") as folder:
             started = time.perf_counter()
-            done = subprocess.run(
-                [
-                    sys.executable,
-                    "-c",
-                    COMMAND,
-                    "--quiet",
-                    "run",
-                    "paper-n5",
-                    "--output",
-                    f"{folder}/out",
-                ],
-                capture_output=True,
-                text=True,
-                check=True,
-            )
+            subprocess.run(_command(folder), capture_output=True, text=True, check=True)
             walls.append(time.perf_counter() - started)
-        line = [w for w in done.stderr.split("\n") if w.startswith("peak_rss_kb")][-1]
-        memory.append(float(line.split()[1]) / 1024.0)
-    return statistics.median(walls), max(memory)
+    with tempfile.TemporaryDirectory(prefix="railbridge-benchmark-") as folder:
+        with subprocess.Popen(
+            _command(folder), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
+        ) as process:
+            child_peak = together = 0.0
+            while process.poll() is None:
+                own = _memory_kb(process.pid, "Rss")
+                children = [
+                    _memory_kb(pid, "Private_Clean", "Private_Dirty")
+                    for pid in _children(process.pid)
+                ]
+                child_peak = max([child_peak, *children])
+                together = max(together, own + sum(children))
+                time.sleep(0.002)
+            stderr = process.stderr.read().decode()
+        if process.returncode != 0:
+            raise RuntimeError(f"railbridge run failed: {stderr}")
+    line = [w for w in stderr.split("\n") if w.startswith("peak_rss_kb")][-1]
+    command = float(line.split()[1])
+    return statistics.median(walls), {
+        "command": command / 1024.0,
+        "figure_process": child_peak / 1024.0,
+        "total": max(command, together) / 1024.0,
+        "bound": (command + child_peak) / 1024.0,
+    }
+
+
+def _command(folder: str) -> list[str]:
+    return [
+        sys.executable,
+        "-c",
+        COMMAND,
+        "--quiet",
+        "run",
+        "paper-n5",
+        "--output",
+        f"{folder}/out",
+    ]
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        return [int(p) for p in Path(f"/proc/{pid}/task/{pid}/children").read_text().split()]
+    except OSError:  # gone, or no /proc
+        return []
+
+
+def _memory_kb(pid: int, *fields: str) -> float:
+    """The sum of some fields of a process's ``/proc/<pid>/smaps_rollup`` [kB] (0 if gone)."""
+    try:
+        lines = Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines()
+    except OSError:
+        return 0.0
+    return float(sum(int(line.split()[1]) for line in lines if line.split(":")[0] in fields))
 
 
 def modal_vs_fe(scenario: Any, fe_run: Any) -> dict[str, float]:
@@ -469,7 +519,8 @@ def run(quick: bool = False, repeat: int = 3) -> dict[str, Any]:
         "coupled_over_uncoupled_modal_bridge": coupled_times["modal"] / modal_full_time,
         "coupled_iterations": coupled_run.coupling.iterations,
         "railbridge_run_s": command_time,
-        "railbridge_run_peak_memory_mb": command_memory,
+        "railbridge_run_peak_memory_mb": command_memory["total"],
+        "railbridge_run_memory_mb": command_memory,
         "car_passage_s": car_time,
         "car_passage_travel_s": (span - start) / scenario.conditions.speed,
         "car_steps": car_run.metadata["steps"],

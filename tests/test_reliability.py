@@ -468,7 +468,7 @@ def test_a_results_folder_is_replaced_whole_and_kept_when_a_run_fails(
     def fail(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(report, "_report_files", fail)
+    monkeypatch.setattr(report, "markdown_report", fail)
     status = main(["--quiet", "run", str(QUICK), "--output", str(output)])
     assert status == EXIT_BAD_INPUT
     assert "cannot write: No space left on device" in capsys.readouterr().err

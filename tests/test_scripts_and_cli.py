@@ -178,6 +178,14 @@ def test_benchmark_script_quick(load_script):
     for key in ("bridge_steps_per_s", "full_run_s", "railbridge_run_s", "car_steps_per_s"):
         assert figures[key] > 0, key
     assert figures["sweep"]["processes"] >= 1 and figures["sweep"]["all_cores_per_minute"] > 0
+    # the command's memory: its process and the child that draws half of its figures (seen
+    # running on Linux), together at most the sum of their peaks
+    memory = figures["railbridge_run_memory_mb"]
+    assert figures["railbridge_run_peak_memory_mb"] == memory["total"]
+    assert memory["command"] <= memory["total"] <= memory["bound"]
+    assert memory["bound"] == pytest.approx(memory["command"] + memory["figure_process"])
+    if sys.platform.startswith("linux"):
+        assert memory["figure_process"] > 0
 
 
 def test_saved_figures_are_matplotlibs_pixels_as_rgb(tmp_path):

@@ -222,9 +222,11 @@ def format_summary(summary: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def _figures(run: Any, folder: Path) -> list[Path]:
+def _figure_jobs(run: Any, folder: Path, report: bool) -> dict[str, Any]:
+    """The figures of a results folder, by file name in the folder's order, each as a job that
+    draws it and returns its path."""
     # matplotlib (27 MB) only now, after the run: not resident through its passages
-    from .figures import plot_envelopes, plot_histories, plot_vehicle_run
+    from .figures import plot_amplification, plot_envelopes, plot_histories, plot_vehicle_run
 
     result = run.result
     paper = published_column(run.scenario.meta.reference)
@@ -234,8 +236,8 @@ def _figures(run: Any, folder: Path) -> list[Path]:
         f"{run.scenario.meta.name}: {run.scenario.conditions.speed:g} m/s, "
         f"{run.passage.load_model} loads"
     )
-    return [
-        plot_histories(
+    jobs = {
+        "table4_histories.png": lambda: plot_histories(
             result.time,
             {name: result.histories[name] for name in names},
             result.units,
@@ -243,25 +245,32 @@ def _figures(run: Any, folder: Path) -> list[Path]:
             title=title,
             references=paper,
         ),
-        plot_envelopes(result.envelopes, folder / "envelopes.png", title=title),
-        plot_vehicle_run(run.train_run.runs[0], folder / "car_loads.png", title=title),
-    ]
+        "envelopes.png": lambda: plot_envelopes(
+            result.envelopes, folder / "envelopes.png", title=title
+        ),
+        "car_loads.png": lambda: plot_vehicle_run(
+            run.train_run.runs[0], folder / "car_loads.png", title=title
+        ),
+    }
+    if report:
+        jobs["amplification.png"] = lambda: plot_amplification(
+            run.assessment.amplification,
+            code_coefficients(run.scenario.bridge.geometry.span_length),
+            folder / "amplification.png",
+            title=f"{run.scenario.meta.name}: dynamic amplification and the codes' coefficients",
+        )
+    return jobs
 
 
-def _report_files(run: Any, folder: Path, summary: dict[str, Any]) -> list[Path]:
-    """``amplification.png`` and ``report.md``."""
-    from .figures import plot_amplification
-
-    figure = plot_amplification(
-        run.assessment.amplification,
-        code_coefficients(run.scenario.bridge.geometry.span_length),
-        folder / "amplification.png",
-        title=f"{run.scenario.meta.name}: dynamic amplification and the codes' coefficients",
-    )
-    return [figure, write_text(folder / "report.md", markdown_report(run, summary))]
+FORKED_FIGURES = ("car_loads.png", "envelopes.png")
+"""The figures a forked child draws when :func:`write_results` splits the work (``fork``):
+about half of the figures' time (on paper-n5 0.20 and 0.11 s, against 0.20 s for the histories
+and 0.08 s for the amplification beside the data files and the report)."""
 
 
-def write_results(run: Any, folder: str | Path, *, report: bool = True) -> dict[str, Any]:
+def write_results(
+    run: Any, folder: str | Path, *, report: bool = True, fork: bool = False
+) -> dict[str, Any]:
     """Write the results folder of a run (see the module docstring); returns the summary.
 
     Parameters
@@ -274,13 +283,23 @@ def write_results(run: Any, folder: str | Path, *, report: bool = True) -> dict[
         was.
     report : bool
         Also write ``report.md`` and ``amplification.png``.
+    fork : bool
+        Draw some of the figures (:data:`FORKED_FIGURES`) in a forked child meanwhile, on Linux
+        (:mod:`railbridge.output.forked`; the ``railbridge`` command's process does); the same
+        files.
     """
+    from .forked import in_two_processes
+
     with atomic_folder(folder) as partial:
-        run.result.save(partial)
         summary = summarise(run)
-        written = [path.name for path in _figures(run, partial)]
+        jobs = _figure_jobs(run, partial, report)
+        forked = [name for name in jobs if name in FORKED_FIGURES]
+        here = [jobs[name] for name in jobs if name not in forked]
+        here.insert(0, lambda: run.result.save(partial))
         if report:
-            written += [path.name for path in _report_files(run, partial, summary)]
+            here.append(lambda: write_text(partial / "report.md", markdown_report(run, summary)))
+        in_two_processes(here, [jobs[name] for name in forked], fork=fork)
+        written = [*jobs, *(["report.md"] if report else [])]
         summary = {**summary, "figures": [name for name in written if name.endswith(".png")]}
         write_json(partial / "summary.json", summary)
     return summary
@@ -296,7 +315,8 @@ def write_report(run: Any, folder: str | Path, summary: dict[str, Any] | None = 
         stacklevel=2,
     )
     folder = Path(folder)
-    return _report_files(run, folder, summary or summarise(run))[-1]
+    _figure_jobs(run, folder, True)["amplification.png"]()
+    return write_text(folder / "report.md", markdown_report(run, summary or summarise(run)))
 
 
 def _percent(value: float) -> str:

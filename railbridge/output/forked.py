@@ -1,0 +1,127 @@
+"""Work of the results folder split between this process and a fork of it.
+
+The ``railbridge`` command draws half of a run's figures in a child process forked from its own
+while it draws the other half and writes the data files: on a 2-core machine the figures of
+``railbridge run paper-n5`` took 0.72-0.76 s one after the other and 0.37-0.42 s split (measured
+with the figure module imported before the fork, as here). Only where that is safe and asked
+for: on Linux (a fork of a process with other threads, the BLAS library's pool, is safe there:
+OpenBLAS shuts its threads down around a fork; macOS's system libraries are not fork-safe) and
+only for the command's own process (:func:`railbridge.cli.console`), never by default in a
+library call, whose process may hold threads of its own (a notebook's, a server's).
+
+The child inherits the parent's memory copy-on-write; the collector's objects are frozen across
+the fork (:func:`gc.freeze`) so that the child's collections do not touch, and so copy, the
+parent's pages. The child ends with :func:`os._exit` (no exit handlers of the parent, no second
+flush of its buffers) and sends its results, or its exception, back through a pipe; an exception
+in the parent kills the child before it propagates, so that nothing writes into a folder that is
+being removed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import gc
+import os
+import pickle
+import signal
+import sys
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Any
+
+__all__ = ["can_fork", "in_two_processes"]
+
+
+def can_fork() -> bool:
+    """Whether :func:`in_two_processes` may fork here (Linux, ``os.fork`` available)."""
+    return sys.platform.startswith("linux") and hasattr(os, "fork")
+
+
+def in_two_processes(
+    here: Sequence[Callable[[], Any]],
+    there: Sequence[Callable[[], Any]],
+    *,
+    fork: bool,
+) -> tuple[list[Any], list[Any]]:
+    """Run the jobs ``here`` in this process and the jobs ``there`` in a forked child meanwhile
+    (with ``fork`` and where :func:`can_fork`); else all of them here, ``there`` after ``here``.
+
+    Returns
+    -------
+    (list, list)
+        The results of ``here`` and of ``there``, each in order; ``there``'s must pickle.
+
+    Raises
+    ------
+    Exception
+        The first job's exception: here's as raised, there's as the child raised it (an
+        ``OSError`` keeps its errno and file name), or a ``RuntimeError`` if the child ended
+        without a word (killed).
+    """
+    if not (fork and there and can_fork()):
+        return [job() for job in here], [job() for job in there]
+    sys.stdout.flush()
+    sys.stderr.flush()
+    reading, writing = os.pipe()
+    gc.freeze()  # the child's collections leave the parent's objects (and pages) alone
+    try:
+        with warnings.catch_warnings():
+            # Python 3.12+ warns of any fork of a process with other threads; the command's
+            # are the BLAS library's pool, which shuts down around a fork, and the child only
+            # draws and writes its files before os._exit
+            warnings.simplefilter("ignore", DeprecationWarning)
+            child = os.fork()
+    except OSError:  # no fork possible (a process limit): all here
+        gc.unfreeze()
+        os.close(reading)
+        os.close(writing)
+        return [job() for job in here], [job() for job in there]
+    if child == 0:  # pragma: no cover - runs in the child, which ends here
+        os.close(reading)
+        _child(there, writing)
+    gc.unfreeze()
+    os.close(writing)
+    try:
+        done_here = [job() for job in here]
+        message = _read_all(reading)
+        _, status = os.waitpid(child, 0)
+    except BaseException:
+        with contextlib.suppress(ProcessLookupError, ChildProcessError):
+            os.kill(child, signal.SIGKILL)
+            os.waitpid(child, 0)
+        raise
+    finally:
+        os.close(reading)
+    if not message:
+        raise RuntimeError(f"the figure process ended without its results (status {status})")
+    kind, value = pickle.loads(message)
+    if kind == "error":
+        raise value
+    return done_here, value
+
+
+def _child(jobs: Sequence[Callable[[], Any]], writing: int) -> None:  # pragma: no cover
+    status = 0
+    try:
+        message = pickle.dumps(("done", [job() for job in jobs]))
+    except BaseException as error:  # noqa: BLE001 - every failure goes back to the parent
+        status = 1
+        try:
+            message = pickle.dumps(("error", error))
+        except Exception:  # an exception that does not pickle: its text
+            message = pickle.dumps(("error", RuntimeError(f"{type(error).__name__}: {error}")))
+    try:
+        view = memoryview(message)
+        while view:
+            view = view[os.write(writing, view) :]
+    except OSError:
+        status = 1
+    finally:
+        os._exit(status)
+
+
+def _read_all(descriptor: int) -> bytes:
+    parts = []
+    while chunk := os.read(descriptor, 1 << 16):
+        parts.append(chunk)
+    return b"".join(parts)
