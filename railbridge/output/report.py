@@ -11,6 +11,9 @@ one folder, each file atomically:
 - ``result.npz``, ``result.json``, ``histories.csv``: the full :class:`~railbridge.results.Result`;
 - ``table4_histories.png`` (the style of the paper's Figures 9 and 10), ``envelopes.png``,
   ``car_loads.png``; and with the report, ``report.md`` and ``amplification.png``.
+
+The ``railbridge`` command draws two of the figures in a fork of its process meanwhile
+(``write_results(..., fork=True)``, :mod:`railbridge.output.forked`): the same files.
 """
 
 from __future__ import annotations
