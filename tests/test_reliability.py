@@ -611,6 +611,14 @@ def test_a_damaged_store_record_is_computed_again(tmp_path):
     assert again == first
 
 
+def _python(code: str) -> str:
+    """The standard output of ``code`` run by a fresh Python."""
+    done = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True
+    )
+    return done.stdout
+
+
 def test_a_pool_worker_freezes_its_objects_when_it_exits():
     # the local pool's initializer registers gc.freeze at exit (atexit runs last-registered
     # first: the probe registered before it reads the count after it); and the pool uses it
@@ -621,10 +629,7 @@ def test_a_pool_worker_freezes_its_objects_when_it_exits():
         "start_worker(os.getppid())\n"
         "objects = [[i] for i in range(1000)]\n"
     )
-    output = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True
-    )
-    assert int(output.stdout.split()[-1]) >= 1000
+    assert int(_python(code).split()[-1]) >= 1000
     pool = LocalPool(1)
     try:
         assert pool._executor._initializer is start_worker
@@ -651,8 +656,5 @@ def test_workers_leave_when_their_parent_is_gone():
         "    os._exit(0)\n"
         "child()\n"
     )
-    output = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True
-    )
-    grandchild = int(output.stdout.split()[0])
+    grandchild = int(_python(code).split()[0])
     assert _wait_for(lambda: not _alive(grandchild), 30)
