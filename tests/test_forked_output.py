@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import errno
 import filecmp
+import gc
 import os
 import signal
 import time
@@ -49,6 +50,54 @@ def test_a_childs_error_is_raised_in_the_parent_with_its_errno():
     with pytest.raises(OSError) as raised:
         in_two_processes([lambda: None], [full], fork=True)
     assert raised.value.errno == errno.ENOSPC and raised.value.filename == "car_loads.png"
+    assert any("in the figure process" in note for note in raised.value.__notes__)
+
+
+class _TwoPartError(Exception):
+    """Pickles, but does not unpickle (its __init__ needs two arguments)."""
+
+    def __init__(self, name, reason):
+        super().__init__(f"{name}: {reason}")
+
+
+@forking
+def test_an_exception_that_does_not_unpickle_arrives_as_its_text():
+    def fail():
+        raise _TwoPartError("car_loads.png", "the axes are empty")
+
+    with pytest.raises(RuntimeError, match="_TwoPartError: car_loads.png: the axes are empty"):
+        in_two_processes([lambda: None], [fail], fork=True)
+
+
+@forking
+def test_a_child_killed_while_it_sends_its_results_is_reported(tmp_path):
+    marker = tmp_path / "pid"
+
+    def large():  # more than a pipe holds: the child waits on its write
+        marker.write_text(str(os.getpid()))
+        return bytes(10_000_000)
+
+    def kill_it():
+        deadline = time.monotonic() + 30
+        while not marker.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        time.sleep(0.2)
+        os.kill(int(marker.read_text()), signal.SIGKILL)
+
+    with pytest.raises(RuntimeError, match="without its results .killed by SIGKILL"):
+        in_two_processes([kill_it], [large], fork=True)
+
+
+@forking
+def test_a_callers_frozen_objects_stay_frozen():
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        assert frozen > 0
+        in_two_processes([lambda: None], [lambda: None], fork=True)
+        assert gc.get_freeze_count() == frozen
+    finally:
+        gc.unfreeze()
 
 
 @forking
@@ -56,7 +105,7 @@ def test_a_killed_child_is_reported():
     def killed():
         os.kill(os.getpid(), signal.SIGKILL)
 
-    with pytest.raises(RuntimeError, match="without its results"):
+    with pytest.raises(RuntimeError, match="without its results .killed by SIGKILL"):
         in_two_processes([lambda: None], [killed], fork=True)
 
 
@@ -111,6 +160,25 @@ def test_a_forked_figure_that_cannot_be_written_leaves_the_folder_as_it_was(tmp_
         raise OSError(errno.ENOSPC, "No space left on device")
 
     monkeypatch.setattr(figures, "plot_vehicle_run", full)  # drawn in the child
+    with pytest.raises(OSError, match="No space left"):
+        write_results(run, output, fork=True)
+    assert {p.name: p.read_bytes() for p in output.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+@forking
+def test_a_failure_here_with_the_fork_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
+    from railbridge.output import report
+
+    run = run_scenario(load_scenario(QUICK), compare_load_models=False)
+    output = tmp_path / "out"
+    write_results(run, output)
+    before = {p.name: p.read_bytes() for p in output.iterdir()}
+
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(report, "markdown_report", full)  # written in this process
     with pytest.raises(OSError, match="No space left"):
         write_results(run, output, fork=True)
     assert {p.name: p.read_bytes() for p in output.iterdir()} == before

@@ -10,11 +10,12 @@ only for the command's own process (:func:`railbridge.cli.console`), never by de
 library call, whose process may hold threads of its own (a notebook's, a server's).
 
 The child inherits the parent's memory copy-on-write; the collector's objects are frozen across
-the fork (:func:`gc.freeze`) so that the child's collections do not touch, and so copy, the
-parent's pages. The child ends with :func:`os._exit` (no exit handlers of the parent, no second
-flush of its buffers) and sends its results, or its exception, back through a pipe; an exception
-in the parent kills the child before it propagates, so that nothing writes into a folder that is
-being removed.
+the fork (:func:`gc.freeze`, unless the caller froze its own) so that the child's collections do
+not touch, and so copy, the parent's pages. The child sends its results, or its exception with
+its traceback as a note, back through a pipe and ends with :func:`os._exit` whatever happens
+(its own output flushed; no exit handlers of the parent, none of the parent's code after the
+fork); an exception in the parent kills the child before it propagates, so that nothing writes
+into a folder that is being removed.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ import os
 import pickle
 import signal
 import sys
+import traceback
 import warnings
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -55,15 +57,20 @@ def in_two_processes(
     ------
     Exception
         The first job's exception: here's as raised, there's as the child raised it (an
-        ``OSError`` keeps its errno and file name), or a ``RuntimeError`` if the child ended
-        without a word (killed).
+        ``OSError`` keeps its errno and file name; the child's traceback in a note), or a
+        ``RuntimeError`` naming it when it cannot be carried over (an exception that does not
+        pickle and unpickle), or when the child ended without its whole answer (killed).
     """
     if not (fork and there and can_fork()):
         return [job() for job in here], [job() for job in there]
     sys.stdout.flush()
     sys.stderr.flush()
     reading, writing = os.pipe()
-    gc.freeze()  # the child's collections leave the parent's objects (and pages) alone
+    # the child's collections leave the parent's objects (and pages) alone; a caller's own
+    # freeze is kept as it is
+    freezing = gc.get_freeze_count() == 0
+    if freezing:
+        gc.freeze()
     try:
         with warnings.catch_warnings():
             # Python 3.12+ warns of any fork of a process with other threads; the command's
@@ -72,14 +79,19 @@ def in_two_processes(
             warnings.simplefilter("ignore", DeprecationWarning)
             child = os.fork()
     except OSError:  # no fork possible (a process limit): all here
-        gc.unfreeze()
+        if freezing:
+            gc.unfreeze()
         os.close(reading)
         os.close(writing)
         return [job() for job in here], [job() for job in there]
-    if child == 0:  # pragma: no cover - runs in the child, which ends here
-        os.close(reading)
-        _child(there, writing)
-    gc.unfreeze()
+    if child == 0:  # pragma: no cover - runs in the child, which ends here whatever happens
+        try:
+            os.close(reading)
+            _child(there, writing)
+        finally:
+            os._exit(1)
+    if freezing:
+        gc.unfreeze()
     os.close(writing)
     try:
         done_here = [job() for job in here]
@@ -92,12 +104,23 @@ def in_two_processes(
         raise
     finally:
         os.close(reading)
-    if not message:
-        raise RuntimeError(f"the figure process ended without its results (status {status})")
-    kind, value = pickle.loads(message)
+    try:
+        kind, value = pickle.loads(message)
+    except Exception as error:  # nothing, or a message cut short: the child was killed
+        raise RuntimeError(
+            f"the figure process ended without its results ({_ending(status)})"
+        ) from error
     if kind == "error":
         raise value
     return done_here, value
+
+
+def _ending(status: int) -> str:
+    """How a child ended, from its wait status."""
+    code = os.waitstatus_to_exitcode(status)
+    if code < 0:
+        return f"killed by {signal.Signals(-code).name}"
+    return f"exit status {code}"
 
 
 def _child(jobs: Sequence[Callable[[], Any]], writing: int) -> None:  # pragma: no cover
@@ -106,10 +129,7 @@ def _child(jobs: Sequence[Callable[[], Any]], writing: int) -> None:  # pragma: 
         message = pickle.dumps(("done", [job() for job in jobs]))
     except BaseException as error:  # noqa: BLE001 - every failure goes back to the parent
         status = 1
-        try:
-            message = pickle.dumps(("error", error))
-        except Exception:  # an exception that does not pickle: its text
-            message = pickle.dumps(("error", RuntimeError(f"{type(error).__name__}: {error}")))
+        message = _error_message(error)
     try:
         view = memoryview(message)
         while view:
@@ -117,7 +137,25 @@ def _child(jobs: Sequence[Callable[[], Any]], writing: int) -> None:  # pragma: 
     except OSError:
         status = 1
     finally:
+        for stream in (sys.stdout, sys.stderr):  # what the jobs printed, once
+            with contextlib.suppress(Exception):
+                stream.flush()
         os._exit(status)
+
+
+def _error_message(error: BaseException) -> bytes:
+    """The child's exception for the parent, with the child's traceback as a note: itself when it
+    pickles and unpickles, else a ``RuntimeError`` naming it."""
+    trace = "".join(traceback.format_exception(error))
+    with contextlib.suppress(Exception):
+        error.add_note(f"in the figure process:\n{trace}")
+    try:
+        message = pickle.dumps(("error", error))
+        pickle.loads(message)
+        return message
+    except BaseException:  # noqa: BLE001 - any failure to carry it over: its text
+        text = RuntimeError(f"{type(error).__name__}: {error}\nin the figure process:\n{trace}")
+        return pickle.dumps(("error", text))
 
 
 def _read_all(descriptor: int) -> bytes:
