@@ -13,6 +13,7 @@ import filecmp
 import gc
 import os
 import signal
+import threading
 import time
 from pathlib import Path
 
@@ -53,19 +54,22 @@ def test_a_childs_error_is_raised_in_the_parent_with_its_errno():
     assert any("in the figure process" in note for note in raised.value.__notes__)
 
 
-class _TwoPartError(Exception):
-    """Pickles, but does not unpickle (its __init__ needs two arguments)."""
+class _LockedError(Exception):
+    """Does not pickle, under any pickling support (a lock among its arguments)."""
 
-    def __init__(self, name, reason):
-        super().__init__(f"{name}: {reason}")
+    def __init__(self, message):
+        super().__init__(message, threading.Lock())
+
+    def __str__(self):
+        return self.args[0]
 
 
 @forking
-def test_an_exception_that_does_not_unpickle_arrives_as_its_text():
+def test_an_exception_that_cannot_be_carried_over_arrives_as_its_text():
     def fail():
-        raise _TwoPartError("car_loads.png", "the axes are empty")
+        raise _LockedError("car_loads.png: the axes are empty")
 
-    with pytest.raises(RuntimeError, match="_TwoPartError: car_loads.png: the axes are empty"):
+    with pytest.raises(RuntimeError, match="_LockedError: car_loads.png: the axes are empty"):
         in_two_processes([lambda: None], [fail], fork=True)
 
 
