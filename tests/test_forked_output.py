@@ -152,8 +152,17 @@ def test_a_forked_results_folder_is_the_same_byte_for_byte(tmp_path):
 
 
 @forking
-def test_a_forked_figure_that_cannot_be_written_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
-    from railbridge.output import figures
+@pytest.mark.parametrize(
+    ("module", "name"),
+    [
+        ("figures", "plot_vehicle_run"),  # the car's loads: drawn in the child
+        ("report", "markdown_report"),  # the report: written in this process
+    ],
+)
+def test_a_file_that_cannot_be_written_leaves_the_folder_as_it_was(
+    tmp_path, monkeypatch, module, name
+):
+    from railbridge.output import figures, report
 
     run = run_scenario(load_scenario(QUICK), compare_load_models=False)
     output = tmp_path / "out"
@@ -163,26 +172,7 @@ def test_a_forked_figure_that_cannot_be_written_leaves_the_folder_as_it_was(tmp_
     def full(*args, **kwargs):
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(figures, "plot_vehicle_run", full)  # drawn in the child
-    with pytest.raises(OSError, match="No space left"):
-        write_results(run, output, fork=True)
-    assert {p.name: p.read_bytes() for p in output.iterdir()} == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
-
-
-@forking
-def test_a_failure_here_with_the_fork_leaves_the_folder_as_it_was(tmp_path, monkeypatch):
-    from railbridge.output import report
-
-    run = run_scenario(load_scenario(QUICK), compare_load_models=False)
-    output = tmp_path / "out"
-    write_results(run, output)
-    before = {p.name: p.read_bytes() for p in output.iterdir()}
-
-    def full(*args, **kwargs):
-        raise OSError(errno.ENOSPC, "No space left on device")
-
-    monkeypatch.setattr(report, "markdown_report", full)  # written in this process
+    monkeypatch.setattr({"figures": figures, "report": report}[module], name, full)
     with pytest.raises(OSError, match="No space left"):
         write_results(run, output, fork=True)
     assert {p.name: p.read_bytes() for p in output.iterdir()} == before
