@@ -279,24 +279,22 @@ def symbolic_offset(mbs: Any, item: int, terms: Sequence[HarmonicTerm]) -> Any:
     def offset(main_system: Any, t: Any, item_number: Any, parameter: Any) -> Any:
         if not fixed:
             return parameter
-        return parameter + _symbolic_terms(fixed, t, 1.0)[0]
+        return parameter + _symbolic_terms(fixed, t)[0]
 
     function = CreateSymbolicUserFunction(mbs, offset, "offsetUserFunction", item)
     mbs.SetObjectParameter(item, "offsetUserFunction", function)
     return function
 
 
-def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any, scale: float) -> tuple[Any, Any]:
-    """``scale`` times the sum of the terms and of their time derivatives at the symbolic time
-    ``t`` (the scale folded into each amplitude: fewer nodes for Exudyn to evaluate)."""
+def _symbolic_terms(terms: Sequence[HarmonicTerm], t: Any) -> tuple[Any, Any]:
+    """The sum of the terms and of their time derivatives at the symbolic time ``t``."""
     symbolic = exu.symbolic
     one, zero = symbolic.Real(1.0), symbolic.Real(0.0)
     value = rate = None
     for term in terms:
         angle = term.angular_frequency * t + term.phase
-        amplitude = scale * term.amplitude
-        sine = amplitude * symbolic.sin(angle)
-        cosine = amplitude * term.angular_frequency * symbolic.cos(angle)
+        sine = term.amplitude * symbolic.sin(angle)
+        cosine = term.amplitude * term.angular_frequency * symbolic.cos(angle)
         if math.isfinite(term.start):
             window = symbolic.IfThenElse(t >= term.start, one, zero)
             sine, cosine = sine * window, cosine * window
@@ -350,7 +348,7 @@ def symbolic_spring_input(mbs: Any, item: int, terms: Sequence[Sequence[Harmonic
             if not axis:  # Exudyn's own law on this axis
                 out.append(stiffness[i] * displacement[i] + damping[i] * velocity[i])
                 continue
-            value, rate = _symbolic_terms(axis, t, 1.0)
+            value, rate = _symbolic_terms(axis, t)
             out.append(stiffness[i] * (displacement[i] + value) + damping[i] * (velocity[i] + rate))
         return out
 
