@@ -10,10 +10,10 @@ so that the pure modules import without it.
 from __future__ import annotations
 
 from .errors import ParameterError, RailbridgeError, RailbridgeWarning, SimulationError
-from .irregularities import IrregularitySet, Notch, Undulation, load_irregularities
 from .lazy import lazy_attributes
-from .loads import CONDENSED_LOADS, condense
+from .loads.condensation import CONDENSED_LOADS, condense
 from .parameters import catalogue
+from .track.irregularities import IrregularitySet, Notch, Undulation, load_irregularities
 from .version import __version__
 
 _LAZY = {

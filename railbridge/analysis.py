@@ -6,8 +6,8 @@ before produced and never reaching back:
 
 1. :func:`railbridge.vehicles.train_run.run_train`: every distinct car excitation on the rigid
    deck;
-2. :func:`railbridge.load_models.passage_loads`: the cars' loads as
-   :class:`~railbridge.bridge.moving_loads.MovingLoads` on the bridge's time grid, in the
+2. :func:`railbridge.loads.load_models.passage_loads`: the cars' loads as
+   :class:`~railbridge.loads.moving_loads.MovingLoads` on the bridge's time grid, in the
    scenario's load model (and, when asked, the other one);
 3. :func:`railbridge.bridge.passage.solve_passage` (or the modal passage): the deck's response;
 4. :func:`railbridge.bridge.sections.quantity_histories`: the reported histories
@@ -16,7 +16,7 @@ before produced and never reaching back:
    amplification and the design checks.
 
 With ``[passage] interaction = "coupled"`` stages 1-4 run once uncoupled (the paper's method),
-and then the cars ride on the deflecting deck: :func:`railbridge.interaction.couple_train`
+and then the cars ride on the deflecting deck: :func:`railbridge.interaction.iteration.couple_train`
 iterates stages 2-3 on the deck's motion under the wheels until it converges; the run keeps
 both passages and compares them (:meth:`ScenarioRun.interaction_difference`).
 
@@ -54,15 +54,15 @@ from .bridge.imported_passage import (
 )
 from .bridge.modal_passage import ModalResponse, solve_modal_passage
 from .bridge.modes import BeamModes, beam_modes, resolving_step
-from .bridge.moving_loads import MovingLoads
 from .bridge.parameters import Bridge
 from .bridge.passage import BridgeResponse, solve_passage
 from .bridge.sections import SECTION_FORCES, Readings, quantity_histories, quantity_readings
 from .budget import check_budget
-from .codes import en1990_acceleration_frequency
+from .codes.en1990 import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
-from .interaction import Coupling, couple_train
-from .load_models import load_points, passage_loads
+from .interaction.iteration import Coupling, couple_train
+from .loads.load_models import load_points, passage_loads
+from .loads.moving_loads import MovingLoads
 from .quantities import ALL_HISTORIES, TABLE4, DeckAcceleration, units_of
 from .results import Result, file_hash
 from .results import envelopes as envelopes_of

@@ -28,9 +28,9 @@ from dataclasses import dataclass
 
 from .bridge.modes import resolving_step
 from .closed_form import bending_frequency
-from .codes import en1990_acceleration_frequency
+from .codes.en1990 import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
-from .load_models import passage_window
+from .loads.load_models import passage_window
 from .scenario import Scenario
 from .vehicles.rigid_deck import run_time_step
 from .vehicles.train_run import distinct_runs, run_extent

@@ -10,7 +10,7 @@
 - ``railbridge sweep | worst | resonance-map | monte-carlo STUDY``: the studies of
   :mod:`railbridge.study`;
 - ``railbridge check BRIDGE --line-speed-kmh V``: the EN 1991-2 dynamic check, every HSLM-A
-  train over the speed range (:mod:`railbridge.en1991`), with its figure and JSON;
+  train over the speed range (:mod:`railbridge.codes.dynamic_check`), with its figure and JSON;
 - ``railbridge models``: the bundled parameter files and the installed vehicle types.
 
 Progress goes to stderr through :mod:`logging` (``--quiet`` keeps only warnings). Exit status:
@@ -32,7 +32,8 @@ from typing import Any
 from .constants import STANDARD_GRAVITY
 from .errors import ParameterError, RailbridgeError
 from .io import atomic_folder, check_output_folder, json_text, write_json
-from .parameters import catalogue, models_directory
+from .parameters import catalogue
+from .parameters.catalogue import models_directory
 from .version import __version__
 
 __all__ = ["console", "main"]
@@ -61,10 +62,14 @@ logger = logging.getLogger("railbridge")
 
 
 def _modes(args: argparse.Namespace) -> int:
-    from .bridge import beam_model, bridge_rayleigh, exudyn_beam_modes, load_bridge
+    from .bridge.beam import beam_model
+    from .bridge.damping import bridge_rayleigh
+    from .bridge.exudyn_model import exudyn_beam_modes
+    from .bridge.files import load_bridge
     from .output.figures import write_mode_figures
     from .paper.table3 import compare_table3, format_table3, published_reference
-    from .vehicles import load_vehicle, vehicle_modes
+    from .vehicles.modes import vehicle_modes
+    from .vehicles.registry import load_vehicle
 
     vehicle = load_vehicle(args.vehicle)
     bridge = load_bridge(args.bridge)
@@ -160,9 +165,9 @@ def _hslm_b_option(text: str | None) -> tuple[int, float] | None:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from .axle_trains import hslm_a, load_axle_train
-    from .bridge import load_bridge
-    from .en1991 import check_bridge
+    from .bridge.files import load_bridge
+    from .codes.dynamic_check import check_bridge
+    from .loads.axle_trains import hslm_a, load_axle_train
     from .output.report import check_report
     from .output.study_figures import plot_bridge_check
     from .vehicles.train import load_train
@@ -286,7 +291,8 @@ def _pool_options(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from .study import load_spec, sweep
+    from .study import sweep
+    from .study.spec import load_spec
     from .study.sweep import TABLE_NAME
 
     spec = load_spec(args.spec)
@@ -302,8 +308,9 @@ def _sweep(args: argparse.Namespace) -> int:
 
 
 def _monte_carlo(args: argparse.Namespace) -> int:
-    from .study import load_spec, monte_carlo
+    from .study import monte_carlo
     from .study.monte_carlo import FIGURE_FILE, STATISTICS_FILE
+    from .study.spec import load_spec
 
     spec = load_spec(args.spec)
     output = _study_output(args, spec, "")
@@ -322,8 +329,8 @@ def _monte_carlo(args: argparse.Namespace) -> int:
 
 
 def _worst(args: argparse.Namespace) -> int:
-    from .study import load_spec, worst_case
-    from .study.worst import WORST_FILE
+    from .study.spec import load_spec
+    from .study.worst import WORST_FILE, worst_case
 
     spec = load_spec(args.spec)
     output = _study_output(args, spec, "-worst")
@@ -335,8 +342,9 @@ def _worst(args: argparse.Namespace) -> int:
 
 
 def _resonance_map(args: argparse.Namespace) -> int:
-    from .study import load_spec, resonance_map
+    from .study import resonance_map
     from .study.resonance_map import MAP_FILE
+    from .study.spec import load_spec
 
     spec = load_spec(args.spec)
     output = _study_output(args, spec, "-resonance-map")

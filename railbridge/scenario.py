@@ -15,7 +15,8 @@ stage takes as it is::
                       bridge_model ("fe" | "modal"), cutoff_frequency [Hz],
                       modal_integrator ("recurrence" | "exudyn"),
                       interaction ("none" | "coupled")
-    [quasi_static]    impact_code (a key of railbridge.codes.code_coefficients), lateral_fraction,
+    [quasi_static]    impact_code (a key of railbridge.codes.impact.code_coefficients),
+                      lateral_fraction,
                       lateral_direction (+1 left, -1 right), lateral_load_height [m] (optional:
                       the top of the rail), track ("ballasted" | "direct"), comfort level
 """
@@ -29,23 +30,15 @@ from typing import Any
 from .arguments import suggest
 from .bridge.files import load_bridge
 from .bridge.modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS
-from .bridge.moving_loads import LOAD_SCHEMES
 from .bridge.parameters import Bridge
-from .codes import IMPACT_CODES, TRACK_FORMS, en1990_comfort_levels
+from .codes.en1990 import TRACK_FORMS, en1990_comfort_levels
+from .codes.impact import IMPACT_CODES
 from .errors import ParameterError
-from .irregularities import IrregularitySet, load_irregularities
-from .load_models import LOAD_MODELS
-from .parameters import (
-    Meta,
-    Parameters,
-    build_table,
-    choice,
-    published_part,
-    quantity,
-    read_toml,
-    resolve,
-    resolve_reference,
-)
+from .loads.load_models import LOAD_MODELS
+from .loads.moving_loads import LOAD_SCHEMES
+from .parameters.catalogue import published_part, read_toml, resolve, resolve_reference
+from .parameters.schema import Meta, Parameters, build_table, choice_field, quantity_field
+from .track.irregularities import IrregularitySet, load_irregularities
 from .vehicles.rigid_deck import check_notch_wheels
 from .vehicles.run_options import RunOptions
 from .vehicles.train import Train, load_train
@@ -66,7 +59,8 @@ __all__ = [
 BRIDGE_MODELS = ("fe", "modal")
 INTERACTIONS = ("none", "coupled")
 """The cars on the rigid deck with their loads moved over the bridge afterwards (the paper's
-method), or riding on the deflecting deck (:func:`railbridge.interaction.couple_train`)."""
+method), or riding on the deflecting deck
+(:func:`railbridge.interaction.iteration.couple_train`)."""
 """The bridge models of a passage: the finite-element beam, or its modes."""
 
 
@@ -96,8 +90,8 @@ class Conditions(Parameters):
         Gravitational acceleration [m/s^2] (deck self-weight and the cars' weights).
     """
 
-    speed: float = quantity("m/s", bounds=(1e-3, 200.0), usual=(1.0, 120.0))
-    gravity: float = quantity("m/s^2", "non_negative", bounds=(0.0, 30.0), usual=(9.7, 10.0))
+    speed: float = quantity_field("m/s", bounds=(1e-3, 200.0), usual=(1.0, 120.0))
+    gravity: float = quantity_field("m/s^2", "non_negative", bounds=(0.0, 30.0), usual=(9.7, 10.0))
 
 
 @dataclass(frozen=True, slots=True)
@@ -137,24 +131,28 @@ class PassageOptions(Parameters):
         with ``load_scheme``), ``"modal"`` its merged modes.
     interaction : {"none", "coupled"}
         The paper's uncoupled method (its cases keep it), or the cars riding on the deflecting
-        deck, solved with the bridge by iteration (:func:`railbridge.interaction.couple_train`;
-        the run reports both side by side). Coupled needs the linear reading of gravity
-        (``vehicle_run.gravity_stiffness = false``).
+        deck, solved with the bridge by iteration
+        (:func:`railbridge.interaction.iteration.couple_train`; the run reports both side by side).
+        Coupled needs the linear reading of gravity (``vehicle_run.gravity_stiffness = false``).
     """
 
-    load_model: str = choice(LOAD_MODELS, default="condensed")
-    load_scheme: str = choice(LOAD_SCHEMES, default="consistent")
-    load_height: float = quantity("m", "any", default=0.0, bounds=(-20.0, 20.0), usual=(-5.0, 5.0))
-    time_step: float | None = quantity("s", default=None, bounds=(1e-7, 1.0), usual=(1e-5, 0.02))
-    time_after: float = quantity(
+    load_model: str = choice_field(LOAD_MODELS, default="condensed")
+    load_scheme: str = choice_field(LOAD_SCHEMES, default="consistent")
+    load_height: float = quantity_field(
+        "m", "any", default=0.0, bounds=(-20.0, 20.0), usual=(-5.0, 5.0)
+    )
+    time_step: float | None = quantity_field(
+        "s", default=None, bounds=(1e-7, 1.0), usual=(1e-5, 0.02)
+    )
+    time_after: float = quantity_field(
         "s", "non_negative", default=1.0, bounds=(0.0, 600.0), usual=(0.0, 30.0)
     )
-    bridge_model: str = choice(BRIDGE_MODELS, default="fe")
-    cutoff_frequency: float = quantity(
+    bridge_model: str = choice_field(BRIDGE_MODELS, default="fe")
+    cutoff_frequency: float = quantity_field(
         "Hz", default=MODAL_CUTOFF_FREQUENCY, bounds=(1e-3, 1e5), usual=(30.0, 5000.0)
     )
-    modal_integrator: str = choice(MODAL_INTEGRATORS, default="recurrence")
-    interaction: str = choice(INTERACTIONS, default="none")
+    modal_integrator: str = choice_field(MODAL_INTEGRATORS, default="recurrence")
+    interaction: str = choice_field(INTERACTIONS, default="none")
 
 
 @dataclass(frozen=True, slots=True)
@@ -165,7 +163,7 @@ class QuasiStaticOptions(Parameters):
     ----------
     impact_code : str
         The impact coefficient on the vertical loads: a key of
-        :func:`railbridge.codes.code_coefficients` (``"NBR 7187"``, ``"AREMA steel"``, ...).
+        :func:`railbridge.codes.impact.code_coefficients` (``"NBR 7187"``, ``"AREMA steel"``, ...).
     lateral_fraction : float
         Lateral force per car as a fraction of the heaviest axle [-] (NBR 7187: 0.2).
     lateral_direction : int
@@ -178,12 +176,14 @@ class QuasiStaticOptions(Parameters):
         Passenger-comfort level the carbody acceleration is checked against.
     """
 
-    impact_code: str = choice(IMPACT_CODES, default="NBR 7187")
-    lateral_fraction: float = quantity("-", "fraction", default=0.2)
-    lateral_direction: int = choice((1, -1), default=-1)
-    lateral_load_height: float | None = quantity("m", "any", default=None, bounds=(-20.0, 20.0))
-    track: str = choice(TRACK_FORMS, default="direct")
-    comfort: str = choice(tuple(en1990_comfort_levels()), default="very good")
+    impact_code: str = choice_field(IMPACT_CODES, default="NBR 7187")
+    lateral_fraction: float = quantity_field("-", "fraction", default=0.2)
+    lateral_direction: int = choice_field((1, -1), default=-1)
+    lateral_load_height: float | None = quantity_field(
+        "m", "any", default=None, bounds=(-20.0, 20.0)
+    )
+    track: str = choice_field(TRACK_FORMS, default="direct")
+    comfort: str = choice_field(tuple(en1990_comfort_levels()), default="very good")
 
 
 @dataclass(frozen=True)

@@ -24,12 +24,11 @@ import numpy as np
 import scipy.linalg
 
 from .analysis import run_scenario
-from .axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_b
-from .bridge import bridge_rayleigh, exudyn_beam_modes, rayleigh_damping_ratio, solve_static
 from .bridge.beam import BeamModel, beam_model
+from .bridge.damping import bridge_rayleigh, rayleigh_damping_ratio
+from .bridge.exudyn_model import exudyn_beam_modes, solve_static
 from .bridge.files import load_bridge
 from .bridge.modes import beam_modes
-from .bridge.moving_loads import MovingLoads
 from .bridge.parameters import Bridge
 from .bridge.passage import solve_passage
 from .bridge.simple_span import SimpleSpan, point_load_deflection, simple_span_passage
@@ -41,18 +40,21 @@ from .closed_form import (
 )
 from .constants import STANDARD_GRAVITY
 from .errors import RailbridgeWarning
-from .irregularities import IrregularitySet, Undulation
+from .loads.axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_b
+from .loads.moving_loads import MovingLoads
 from .output.report import published_column
 from .paper.table3 import compare_table3
-from .parameters import Meta
+from .parameters.schema import Meta
 from .quantities import TABLE4
 from .scenario import load_scenario
 from .study.spec import apply
-from .vehicles import RunOptions, run_on_rigid_deck
+from .track.irregularities import IrregularitySet, Undulation
 from .vehicles.assembly import static_wheel_loads
 from .vehicles.linear import linear_vehicle
 from .vehicles.modes import vehicle_modes
 from .vehicles.registry import load_vehicle
+from .vehicles.rigid_deck import run_on_rigid_deck
+from .vehicles.run_options import RunOptions
 from .vehicles.train_run import run_train
 
 __all__ = [
@@ -717,7 +719,7 @@ def _recurrence_checks() -> tuple[list[Check], dict]:
         newmark_filter,
         newmark_recurrence,
     )
-    from .bridge.moving_loads import ElementLoads
+    from .loads.moving_loads import ElementLoads
 
     scenario = apply(load_scenario("paper-n5"), {"passage.bridge_model": "modal"})
     run = run_scenario(scenario, envelopes=False)
@@ -954,7 +956,7 @@ def _simplified_checks(method: str, estimate: Callable, tolerance: float) -> lis
 
 
 def _der_checks() -> tuple[list[Check], dict]:
-    from .bridge.simple_span import der_acceleration
+    from .codes.simplified import der_acceleration
 
     return _simplified_checks("DER", der_acceleration, DER_TOLERANCE), {}
 
@@ -965,7 +967,7 @@ approximation, mostly on the safe side; the test records the measured band."""
 
 
 def _lir_checks() -> tuple[list[Check], dict]:
-    from .bridge.simple_span import lir_acceleration
+    from .codes.simplified import lir_acceleration
 
     return _simplified_checks("LIR", lir_acceleration, LIR_TOLERANCE), {}
 
@@ -1269,7 +1271,8 @@ def _coupled_car_comparison(
     20 m/s) against its linear model on the first ``modes`` closed-form modes by solve_ivp: the
     peak mid-span deflection, the peak carbody acceleration, and the contact forces of their
     dynamic range, ``kink_window`` [s] away from the inputs' kinks."""
-    from .interaction import beam_deck, coupled_crossing
+    from .interaction.crossing import coupled_crossing
+    from .interaction.deck import beam_deck
     from .vehicles.registry import load_vehicle
 
     bridge, model = _paper_bridge()
@@ -1335,7 +1338,7 @@ def coupled_irregular_checks() -> list[Check]:
     """The paper's car coupled to its beam's vertical modes to 40 Hz over harmonic rails (3 mm
     vertical on both rails, 2 mm lateral on the left, 5 half waves over 36 m from x = 0), at
     20 m/s, against its linear model on the closed-form modes by solve_ivp."""
-    from .parameters import Meta
+    from .parameters.schema import Meta
 
     rails = IrregularitySet(
         meta=Meta("harmonic rails", "the verification manual"),
@@ -1357,18 +1360,18 @@ def coupled_irregular_checks() -> list[Check]:
 
 
 def _interaction_checks() -> tuple[list[Check], dict]:
-    from .interaction import SprungMass, sprung_mass_crossing
+    from .interaction.sprung_mass import MovingOscillator, sprung_mass_crossing
 
     length, modulus, inertia, mass = INTERACTION_BEAM
     beam = SimpleSpan.from_stiffness(length, modulus * inertia, mass)
-    vehicle = SprungMass(*INTERACTION_VEHICLE)
+    vehicle = MovingOscillator(*INTERACTION_VEHICLE)
     speed, modes = 100 / 3.6, 10
     result = sprung_mass_crossing(beam, vehicle, speed, modes=modes)
     summary = result.summary()
     deflection, acceleration = sprung_mass_ode(beam, vehicle, speed, modes)
-    soft = SprungMass(vehicle.mass, vehicle.mass * (2 * math.pi * 0.05) ** 2)
+    soft = MovingOscillator(vehicle.mass, vehicle.mass * (2 * math.pi * 0.05) ** 2)
     soft_summary = sprung_mass_crossing(beam, soft, speed, modes=modes).summary()
-    stiff = sprung_mass_crossing(beam, SprungMass(vehicle.mass, 1e11), speed, modes=modes)
+    stiff = sprung_mass_crossing(beam, MovingOscillator(vehicle.mass, 1e11), speed, modes=modes)
     moving_mass = moving_mass_ode(beam, vehicle.mass, speed, modes)
     checks = [
         _relative(
@@ -1449,11 +1452,11 @@ def phi3_written_out(length: float) -> float:
 
 
 def lm71_checks() -> tuple[list[Check], dict]:
-    """The static checks under LM71 (:func:`railbridge.lm71.lm71_check`) on the paper's deck
+    """The static checks under LM71 (:func:`railbridge.codes.lm71.lm71_check`) on the paper's deck
     against the closed forms and the brute force: the mid-span deflection (the simply supported
     Euler-Bernoulli influence line), the twist over 3 m (a bar held against twist at both ends)
     and the worst arrangement on a line of both signs."""
-    from .lm71 import lm71_check, lm71_extreme
+    from .codes.lm71 import lm71_check, lm71_extreme
 
     bridge = load_bridge("box-girder-36m")
     span, eccentricity = bridge.geometry.span_length, bridge.geometry.track_eccentricity
@@ -1534,7 +1537,7 @@ def _exact_passage_rows(
     peak mid-span deflection and acceleration at each speed against the closed-form modes'
     superposition integrated exactly with the same Rayleigh damping (``damping``: the check's
     Rayleigh coefficients, n_0, the counting frequency and the ratio)."""
-    from .en1991 import STEPS_PER_PERIOD, TIME_AFTER, train_sweep
+    from .codes.dynamic_check import STEPS_PER_PERIOD, TIME_AFTER, train_sweep
 
     rayleigh, first, counting, ratio = damping
     span = bridge.geometry.span_length
@@ -1588,7 +1591,7 @@ def en1991_checks() -> tuple[list[Check], dict]:
     static correction, the modes to the counting frequency for the acceleration) against the
     exactly integrated superposition of the closed-form modes, with the same Rayleigh damping;
     its static deflection against the point-load formula."""
-    from .en1991 import check_damping
+    from .codes.dynamic_check import check_damping
 
     bridge = load_bridge("box-girder-36m")
     model = beam_model(bridge)
@@ -1639,7 +1642,7 @@ def hslm_b_checks() -> tuple[list[Check], dict]:
     """HSLM-B through the check's passage on a 6 m span (:func:`short_span_bridge`, 2 %
     damping), at its resonance n_0 d and 1.4 times it, against the closed-form simply supported
     modes' superposition integrated exactly with the same Rayleigh damping."""
-    from .en1991 import check_damping
+    from .codes.dynamic_check import check_damping
 
     bridge = short_span_bridge()
     model = beam_model(bridge)
@@ -1678,7 +1681,7 @@ QUASI_STATIC_KNOWN = {
 
 
 def _quasi_static_checks() -> tuple[list[Check], dict]:
-    from .parameters import load_published
+    from .parameters.catalogue import load_published
 
     scenario = load_scenario("paper-n5")
     extremes = run_scenario(scenario, envelopes=False).assessment.quasi_static.extremes
@@ -1726,7 +1729,7 @@ def coupled_scenario(
     """The paper's n = 5 scenario made comparable with :func:`coupled_vehicle_ode`: ``cars`` of
     its train over its bridge, undamped (or with its damping), the track on the deck's axis,
     smooth rails, every wheel its own load, g = 9.80665 m/s^2, ``interaction = "coupled"``."""
-    from .irregularities import load_irregularities
+    from .track.irregularities import load_irregularities
 
     base = load_scenario("paper-n5")
     train = dataclasses.replace(
@@ -1819,11 +1822,12 @@ the car's 0.25 ms ones; the monolithic system resolves the coupled impact at 0.2
 def coupled_notch_checks() -> list[Check]:
     """One car of the paper's train over its bridge (damped, the track on the axis, smooth rails
     but the paper's notch) at 20 m/s, coupled: the scenario's iteration (modal bridge) against
-    the monolithic Exudyn system (:func:`railbridge.interaction.coupled_crossing`, the beam's
-    vertical modes to 130 Hz, 0.25 ms steps, the same Rayleigh damping): two methods apart,
+    the monolithic Exudyn system (:func:`railbridge.interaction.crossing.coupled_crossing`, the
+    beam's vertical modes to 130 Hz, 0.25 ms steps, the same Rayleigh damping): two methods apart,
     one system against a staggered iteration with the car's linear superposition."""
-    from .interaction import beam_deck, coupled_crossing
-    from .irregularities import load_irregularities
+    from .interaction.crossing import coupled_crossing
+    from .interaction.deck import beam_deck
+    from .track.irregularities import load_irregularities
 
     base = coupled_scenario(cars=1, speed=20.0, bridge_model="modal", undamped=False)
     notch_only = dataclasses.replace(load_irregularities("paper-n5"), undulations=())
@@ -1931,7 +1935,7 @@ A_v, A_a [cm^2 rad/m], Omega_s, Omega_c [rad/m]; k = 0.25."""
 
 def published_fra(track_class: int, component: str, omega: Any) -> Any:
     """The FRA spectrum of a class as published, written out here apart from
-    :mod:`railbridge.track_spectra`: cm^2/(rad/m) x 1e-4 = m^2/(rad/m); the gauge as the cross
+    :mod:`railbridge.track.spectra`: cm^2/(rad/m) x 1e-4 = m^2/(rad/m); the gauge as the cross
     level (the textbooks' convention)."""
     a_v, a_a, o_s, o_c = PUBLISHED_FRA[track_class]
     k = 0.25
@@ -1945,7 +1949,7 @@ def published_fra(track_class: int, component: str, omega: Any) -> Any:
 
 def published_german(level: str, component: str, omega: Any) -> Any:
     """The German spectrum as published (Zhai 2020, Table 3.2: A in m^2 rad/m, Omega in rad/m),
-    written out here apart from :mod:`railbridge.track_spectra`; the cross level's angle times
+    written out here apart from :mod:`railbridge.track.spectra`; the cross level's angle times
     (2 b)^2 as the rails' height difference, b = 0.75 m."""
     a_v, a_a, a_g = {"low": (4.032e-7, 2.119e-7, 0.532e-7), "high": (10.80e-7, 6.125e-7, 1.032e-7)}[
         level
@@ -1983,7 +1987,7 @@ TRACK_WELCH_TOLERANCE = 0.1
 
 
 def _track_checks() -> tuple[list[Check], dict]:
-    from .track_spectra import COMPONENTS, DEFAULT_BAND, estimated_psd, sample_track, spectrum
+    from .track.spectra import COMPONENTS, DEFAULT_BAND, estimated_psd, sample_track, spectrum
 
     checks = []
     cases = (
@@ -2286,7 +2290,7 @@ def imported_bridge_checks() -> list[Check]:
     independent ODE; the EN 1991-2 sweep of HSLM-A1 on it against our beam's."""
     import tempfile
 
-    from .en1991 import check_damping, imported_train_sweep, train_sweep
+    from .codes.dynamic_check import check_damping, imported_train_sweep, train_sweep
 
     checks = []
     base = load_scenario("paper-n5")
@@ -2367,8 +2371,8 @@ def chain_checks() -> list[Check]:
     passage on the single 18 m span under the same forces (for deck 2, 18 m further back),
     leaving out the steps with an axle on the joint itself (the two single-span passages put
     it on their bearing each, the chain on the first deck's)."""
-    from .bridge import Readings
     from .bridge.imported_passage import solve_imported_passage
+    from .bridge.sections import Readings
 
     chain = load_bridge("chain-2x18m")
     single = load_bridge("box-girder-18m")
@@ -2608,7 +2612,7 @@ SECTIONS: tuple[Section, ...] = (
     Section(
         "LIR, the second simplified method, against the time integration",
         "The LIR estimate (the residual vibrations of the axles that have left, derived from the "
-        "first mode in railbridge.bridge.simple_span.lir_acceleration) against Newmark's "
+        "first mode in railbridge.codes.simplified.lir_acceleration) against Newmark's "
         "recurrence on the first closed-form mode of the 20 m, 5 Hz, 15 t/m, 1 % span, each "
         "HSLM-A train at v = n_0 D.",
         _lir_checks,
@@ -2626,7 +2630,8 @@ SECTIONS: tuple[Section, ...] = (
     ),
     Section(
         "The EN 1991-2 check's passage",
-        "The paper's 36 m deck in the check of railbridge.en1991 (its beam's modes, the static "
+        "The paper's 36 m deck in the check of railbridge.codes.dynamic_check (its beam's modes, "
+        "the static "
         "correction, the modes up to the counting frequency for the acceleration, 60 steps a "
         "period of it) against the closed-form simply supported modes' superposition integrated "
         "exactly, with the same Rayleigh damping (1 % at n_0 and at 30 Hz); the static "
@@ -2646,7 +2651,8 @@ SECTIONS: tuple[Section, ...] = (
     ),
     Section(
         "The static checks under Load Model 71",
-        "EN 1990 A2.4.4.2's deflection and twist under LM71 x Phi (railbridge.lm71: influence "
+        "EN 1990 A2.4.4.2's deflection and twist under LM71 x Phi (railbridge.codes.lm71: "
+        "influence "
         "lines, the distributed load where it adds) on the paper's deck against the simply "
         "supported Euler-Bernoulli beam's closed-form influence line and the closed-form torsion "
         "of a bar held against twist at both ends, LM71's worst arrangement found by brute force "
@@ -2685,7 +2691,7 @@ SECTIONS: tuple[Section, ...] = (
         "The FRA class 5 spectra (Hamid and Yang, TRR 838, 1981; Garg and Dukkipati, Dynamics of "
         "Railway Vehicle Systems, 1984) and the German high-interference spectra (Zhai, "
         "Vehicle-Track Coupled Dynamics, 2020, Table 3.2) as published, written out apart from "
-        "railbridge.track_spectra and integrated over the band by scipy's quad; Welch's "
+        "railbridge.track.spectra and integrated over the band by scipy's quad; Welch's "
         "estimate (scipy.signal.welch) of a long sample per octave band. (A whole sample's mean "
         "square is its harmonics' variances, which add up to the band's by construction: the "
         "RMS rows check the spectra's formulas, units, one-sidedness and the cm^2 factor; the "

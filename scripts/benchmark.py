@@ -82,9 +82,9 @@ from railbridge.bridge import (
     solve_passage,
 )
 from railbridge.bridge.modal_passage import solve_modal_passage
-from railbridge.bridge.moving_loads import MovingLoads, element_load_vectors
 from railbridge.bridge.sections import quantity_readings
-from railbridge.load_models import passage_loads
+from railbridge.loads.load_models import passage_loads
+from railbridge.loads.moving_loads import MovingLoads, element_load_vectors
 from railbridge.quantities import TABLE4
 from railbridge.scenario import load_scenario
 from railbridge.study import study_spec, sweep
@@ -361,9 +361,9 @@ def hslm_check(quick: bool) -> dict[str, Any]:
     """The EN 1991-2 check of the paper's bridge for a 350 km/h line, as ``railbridge check``
     runs it: the ten HSLM-A trains from 40 m/s to 420 km/h in 1 km/h steps (refined near the
     resonant speeds) on all cores, wall time; with ``quick``, one train in 20 km/h steps."""
-    from railbridge.axle_trains import hslm_a
     from railbridge.bridge import load_bridge
-    from railbridge.en1991 import check_bridge
+    from railbridge.codes.dynamic_check import check_bridge
+    from railbridge.loads.axle_trains import hslm_a
 
     bridge = load_bridge("box-girder-36m")
     processes = os.cpu_count() or 1

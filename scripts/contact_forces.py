@@ -19,10 +19,10 @@ import json
 from pathlib import Path
 from typing import Any
 
-from railbridge.irregularities import load_irregularities
+from railbridge.assessment.resonance import interaction_frequencies
 from railbridge.output.figures import plot_vehicle_run
-from railbridge.resonance import interaction_frequencies
 from railbridge.scenario import load_scenario
+from railbridge.track.irregularities import load_irregularities
 from railbridge.vehicles import run_on_rigid_deck
 from railbridge.vehicles.modes import vehicle_modes
 

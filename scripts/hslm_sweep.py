@@ -2,7 +2,7 @@
 
 The span is an Euler-Bernoulli beam given by its span, first bending frequency, mass per metre
 and damping ratio (:mod:`railbridge.bridge.simple_span`); the ten HSLM-A trains of EN 1991-2
-(:func:`railbridge.axle_trains.hslm_a`) cross it as moving forces at each speed of the range.
+(:func:`railbridge.loads.axle_trains.hslm_a`) cross it as moving forces at each speed of the range.
 ``--modes N`` keeps N bending modes and no static correction (the literature's usual form);
 without it the modes up to max(30 Hz, 1.5 n_0, n_3) with the static correction of the rest.
 Prints, per train, the largest mid-span displacement and acceleration and their speeds; with
@@ -26,9 +26,9 @@ from typing import Any
 
 import numpy as np
 
-from railbridge.axle_trains import hslm_a_trains
 from railbridge.bridge.simple_span import SimpleSpan, simple_span_passage
 from railbridge.errors import ParameterError
+from railbridge.loads.axle_trains import hslm_a_trains
 
 KMH = 3.6
 """km/h per m/s."""

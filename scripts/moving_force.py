@@ -32,13 +32,13 @@ import numpy as np
 
 from railbridge import load_bridge
 from railbridge.bridge import BeamModel, bridge_rayleigh, rayleigh_damping_ratio
-from railbridge.bridge.moving_loads import MovingLoads
 from railbridge.bridge.passage import solve_passage
 from railbridge.closed_form import (
     bending_frequency,
     midspan_deflection_point_load,
     moving_force_deflection,
 )
+from railbridge.loads.moving_loads import MovingLoads
 from railbridge.results import maxima
 
 BRIDGE = "box-girder-36m"

@@ -3,8 +3,8 @@
 A point mass on a spring (and a dashpot, ``--damping``) over a massless wheel crosses a simply
 supported Euler-Bernoulli beam at constant speed, entering in static equilibrium, the beam at rest
 and undamped; the two are solved together in Exudyn
-(:func:`railbridge.interaction.sprung_mass_crossing`, the beam on its closed-form modes),
-beside the moving force of the same weight. Gravity 9.80665 m/s^2. With ``--json`` the last
+(:func:`railbridge.interaction.sprung_mass.sprung_mass_crossing`, the beam on its closed-form
+modes), beside the moving force of the same weight. Gravity 9.80665 m/s^2. With ``--json`` the last
 line is one JSON object::
 
     {"peak_midspan_deflection_m": ..., "position_at_peak_m": ...,
@@ -25,7 +25,7 @@ import sys
 from railbridge.arguments import number
 from railbridge.bridge.simple_span import SimpleSpan
 from railbridge.errors import ParameterError
-from railbridge.interaction import SprungMass, sprung_mass_crossing
+from railbridge.interaction.sprung_mass import MovingOscillator, sprung_mass_crossing
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         stiffness = number("--elastic-modulus", args.elastic_modulus, "N/m^2", "positive")
         stiffness *= number("--inertia", args.inertia, "m^4", "positive")
         beam = SimpleSpan.from_stiffness(args.span, stiffness, args.mass_per_length)
-        vehicle = SprungMass(args.vehicle_mass, args.stiffness, args.damping)
+        vehicle = MovingOscillator(args.vehicle_mass, args.stiffness, args.damping)
         summary = sprung_mass_crossing(beam, vehicle, args.speed, modes=args.modes).summary()
     except ParameterError as error:
         print(f"sprung_mass_crossing: error: {error}", file=sys.stderr)

@@ -1,7 +1,7 @@
 """One sample of a random track drawn from a standard spectrum, with its RMS against the band's.
 
 The four components (vertical profile, alignment, cross level, gauge) by spectral representation
-over the wavelength band (:func:`railbridge.track_spectra.sample_track`); NAME is ``fra-1`` ...
+over the wavelength band (:func:`railbridge.track.spectra.sample_track`); NAME is ``fra-1`` ...
 ``fra-6`` (US FRA track classes), ``german-low``, ``german-high``, or a CSV file of a user
 spectrum. Writes a figure of the sample and its Welch PSD against the target
 (``--output``, default ``results/track-irregularity.png``). With ``--json`` the last line is one
@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from railbridge.errors import ParameterError
-from railbridge.track_spectra import band_variance, sample_track, spectrum
+from railbridge.track.spectra import band_variance, sample_track, spectrum
 
 
 def _band(text: str) -> tuple[float, float]:

@@ -15,7 +15,9 @@ import pytest
 PACKAGE = Path(__file__).resolve().parent.parent / "railbridge"
 
 LAYERS: tuple[tuple[str, ...], ...] = (
-    # 0: the ground floor, pure
+    # 0: the ground floor, pure: errors, argument checks, file output, the reported quantities,
+    # results, signals, closed forms; the codes' formulas; the condensation of a car's forces;
+    # the track spectra; frequencies beside modes
     (
         "errors",
         "constants",
@@ -29,32 +31,35 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "closed_form",
         "codes",
         "loads",
-        "resonance",
-        "track_spectra",
+        "loads.condensation",
+        "track.spectra",
+        "assessment.resonance",
     ),
     # 1: parameter files; the shared Exudyn sequence
     ("parameters", "simulation"),
-    # 2
-    ("irregularities", "axle_trains"),
-    # 3: the models
-    ("vehicles", "bridge"),
-    # 4: the load models; the scenario that ties the models together
-    ("load_models", "scenario", "interaction"),
-    # 5: the design checks, the budget
-    ("assessment", "budget", "lm71"),
+    # 2: the track's irregularities; trains of axle loads
+    ("track", "loads.axle_trains"),
+    # 3: the models: vehicles, the bridge, the loads moving on it, the simple span's estimates
+    ("vehicles", "bridge", "loads.moving_loads", "codes.simplified"),
+    # 4: the load models; the scenario that ties the models together; the coupled models
+    ("loads.load_models", "scenario", "interaction"),
+    # 5: the assessment, the budget, the static checks under LM71
+    ("assessment", "budget", "codes.lm71"),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run
     ("output", "paper"),
-    # 8: studies: sweeps, searches, maps, and the EN 1991-2 check (trains over speeds)
-    ("study", "en1991"),
+    # 8: studies, and the EN 1991-2 dynamic check (trains over speeds, on the study's pool)
+    ("study", "codes.dynamic_check"),
     # 9: the checks of the verification manual (they run the whole chain)
     ("verification",),
     # 10
     ("cli", ""),
 )
-"""Each module's layer, by its name below ``railbridge`` (a package stands for all its modules;
-"" is the package itself)."""
+"""Each module's layer, by its name below ``railbridge``: an entry stands for the module of that
+name and every module below it that has no entry of its own (the longest entry that names a
+module or one of its packages decides), so that a subpackage holds modules of different layers.
+"" is the package itself."""
 
 EXUDYN_MODULES = {
     "simulation",
@@ -63,7 +68,9 @@ EXUDYN_MODULES = {
     "bridge.exudyn_model",
     "bridge.passage",
     "bridge.modal_passage",
-    "interaction",
+    "interaction.deck",
+    "interaction.sprung_mass",
+    "interaction.crossing",
 }
 """The only modules that import exudyn: those that build and step Exudyn systems."""
 
@@ -133,11 +140,15 @@ def _edges() -> dict[str, set[str]]:
 
 
 def _layer(name: str) -> int:
-    top = name.split(".")[0] if name else ""
+    best: tuple[int, int] | None = None  # (length of the entry, layer)
     for number, members in enumerate(LAYERS):
-        if top in members:
-            return number
-    raise AssertionError(f"module railbridge.{name} is in no layer of the test's LAYERS")
+        for entry in members:
+            if entry == name or (name.startswith(f"{entry}.") if entry else True):
+                if best is None or len(entry) > best[0]:
+                    best = (len(entry), number)
+    if best is None:
+        raise AssertionError(f"module railbridge.{name} is in no layer of the test's LAYERS")
+    return best[1]
 
 
 def test_every_module_has_a_layer():
@@ -199,3 +210,29 @@ def test_heavy_libraries_stay_in_their_rooms(library, allowed):
         if module == library or module.startswith(f"{library}.")
     }
     assert users == allowed
+
+
+def test_modules_import_names_from_where_they_are_defined():
+    """Inside the package a name comes from its own module, not through a package's __init__
+    (which only gathers the public names for users): the layers are then those of the modules."""
+
+    def through_a_package(target: str, imported: str) -> bool:
+        return (
+            _is_package(target) and (f"{target}.{imported}" if target else imported) not in MODULES
+        )
+
+    through = [
+        f"railbridge.{name} line {line}: from {module} import {imported}"
+        for name in MODULES
+        if not _is_package(name)
+        for module, names, line in _imports(name)
+        if (target := _internal(module)) is not None and target in MODULES
+        for imported in names
+        if through_a_package(target, imported)
+    ]
+    assert not through, "\n".join(through)
+
+
+def test_the_layers_name_only_modules_that_exist():
+    stale = [entry for members in LAYERS for entry in members if entry and entry not in MODULES]
+    assert not stale, stale

@@ -14,7 +14,7 @@ import pytest
 
 from railbridge.bridge import load_bridge
 from railbridge.bridge.chain import solve_chain_passage
-from railbridge.bridge.moving_loads import MovingLoads
+from railbridge.loads.moving_loads import MovingLoads
 
 FORCE = 1e5
 """The crawling force [N]."""

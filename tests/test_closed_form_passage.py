@@ -17,7 +17,6 @@ import numpy as np
 import pytest
 
 from railbridge.bridge import bridge_rayleigh, rayleigh_damping_ratio
-from railbridge.bridge.moving_loads import MovingLoads, axis_loads, nodal_loads
 from railbridge.bridge.passage import solve_passage
 from railbridge.bridge.sections import Readings, displacement_at, read, section_forces
 from railbridge.closed_form import (
@@ -27,6 +26,7 @@ from railbridge.closed_form import (
     moving_force_static_deflection,
 )
 from railbridge.errors import ParameterError
+from railbridge.loads.moving_loads import MovingLoads, axis_loads, nodal_loads
 from railbridge.results import envelopes, maxima
 
 FORCE = 597.1e3
@@ -512,8 +512,8 @@ def test_each_steps_force_vector_is_the_nodal_loads_on_the_free_dofs(model, sche
     nodal history mapped to the free DOFs once) against the dense nodal loads
     (:func:`nodal_loads`) plus the base force, taken on the free DOFs: every step, exactly;
     two loads on one element at some steps, one at a bearing node at others."""
-    from railbridge.bridge.moving_loads import ElementLoads
     from railbridge.bridge.passage import _ElementLoads, _FreeRows
+    from railbridge.loads.moving_loads import ElementLoads
 
     span_length = float(model.node_positions[-1])
     steps = 9

@@ -13,30 +13,27 @@ import math
 import numpy as np
 import pytest
 
-from railbridge.assessment.checks import (
+from railbridge.codes.arema import FOOT, arema_concrete_impact, arema_steel_impact
+from railbridge.codes.en1990 import (
     check_carbody_acceleration,
     check_deck_acceleration,
     check_deflection,
     comfort_level,
     design_checks,
-)
-from railbridge.codes import (
-    FOOT,
-    arema_concrete_impact,
-    arema_steel_impact,
-    code_coefficients,
     en1990_comfort_levels,
     en1990_deck_acceleration_limit,
     en1990_deflection_limit,
+)
+from railbridge.codes.en1991 import (
     en1991_annex_c_phi2,
     en1991_frequency_limits,
     en1991_phi2,
     en1991_phi3,
     en1991_phi_dynamic,
     en1991_real_train_phi,
-    nbr7187_impact_coefficient,
-    nbr7187_lateral_force,
 )
+from railbridge.codes.impact import code_coefficients
+from railbridge.codes.nbr7187 import nbr7187_impact_coefficient, nbr7187_lateral_force
 from railbridge.errors import ParameterError
 
 SPAN = 36.0
@@ -303,7 +300,7 @@ def test_a_check_that_cannot_apply_says_so():
 def test_en1991_dynamic_irregularity_allowance_is_annex_c_at_alpha_one():
     # eq. (C.3) written out here: phi'' = (1 / 100) [56 exp(-(L/10)^2) + 50 (L n0 / 80 - 1)
     # exp(-(L/20)^2)] with alpha = 1; at 36 m and 3.32 Hz, and where it is clipped at 0
-    from railbridge.codes import en1991_dynamic_irregularity_allowance
+    from railbridge.codes.en1991 import en1991_dynamic_irregularity_allowance
 
     for length, frequency in ((36.0, 3.3193), (10.0, 12.0), (20.0, 2.0)):
         phi = 0.01 * (

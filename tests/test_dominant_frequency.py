@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railbridge.irregularities import load_irregularities
 from railbridge.signals import dominant_frequency
+from railbridge.track.irregularities import load_irregularities
 from railbridge.vehicles import RunOptions, run_on_rigid_deck
 
 SPEED = 20.0

@@ -13,16 +13,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railbridge.axle_trains import hslm_a
 from railbridge.bridge import beam_model, load_bridge
-from railbridge.codes import (
+from railbridge.codes.dynamic_check import check_bridge, check_damping, train_sweep
+from railbridge.codes.en1991 import (
     en1991_additional_damping,
     en1991_damping,
     en1991_dynamic_analysis_required,
     en1991_speed_range,
 )
-from railbridge.en1991 import check_bridge, check_damping, train_sweep
 from railbridge.errors import ParameterError
+from railbridge.loads.axle_trains import hslm_a
 from railbridge.verification import en1991_checks, hslm_b_checks, short_span_bridge
 
 TOLERANCE = 0.005
@@ -161,7 +161,7 @@ def test_a_bridge_too_large_to_analyse_is_refused_before_any_work(paper_deck):
 def test_the_vertical_modes_alone_give_the_vertical_response_of_all(paper_deck, monkeypatch):
     # the check steps only the vertical bending modes; with every mode up to 700 Hz stepped the
     # axis's vertical response is the same (torsion and lateral modes move it not at all)
-    import railbridge.en1991 as en1991
+    import railbridge.codes.dynamic_check as en1991
 
     bridge, model, damping, _, counting = paper_deck
     task = (model, hslm_a(4), np.array([70.0]), damping, counting, 2.4, np.array([]), [18.0])
@@ -215,9 +215,9 @@ def test_a_train_of_vehicles_in_the_check():
 
     from railbridge.analysis import run_scenario
     from railbridge.bridge.parameters import BridgeDamping
-    from railbridge.en1991 import check_damping, vehicle_train_sweep
-    from railbridge.irregularities import load_irregularities
+    from railbridge.codes.dynamic_check import check_damping, vehicle_train_sweep
     from railbridge.scenario import PassageOptions, load_scenario
+    from railbridge.track.irregularities import load_irregularities
     from railbridge.vehicles.run_options import RunOptions
 
     base = load_scenario("paper-n5")
@@ -297,7 +297,7 @@ def test_the_vehicle_trains_run_on_the_pool_and_resume_from_the_store(tmp_path):
 
 
 def test_table_6_4_asks_for_hslm_b_under_7_m():
-    from railbridge.codes import en1991_hslm_set
+    from railbridge.codes.en1991 import en1991_hslm_set
     from railbridge.output.report import check_report
 
     assert en1991_hslm_set([6.0], continuous=False)[0] == ("HSLM-B",)

@@ -7,7 +7,7 @@ and 43 MB with scipy 1.17); here scipy.signal's ``lfilter``, ``butter`` and ``so
 (``padtype="even"``) are the oracle: the recursion from rest and from a state, the sections'
 frequency response and the filtered signals to round-off, over orders, cutoffs and shapes; the
 closed-form 3 dB point is in tests/test_dominant_frequency.py; scipy.ndimage's
-``uniform_filter1d`` is the oracle of the loads' moving average (railbridge.load_models).
+``uniform_filter1d`` is the oracle of the loads' moving average (railbridge.loads.load_models).
 """
 
 from __future__ import annotations
@@ -124,10 +124,10 @@ def test_low_pass_is_the_designed_sosfiltfilt():
 
 @pytest.mark.parametrize("window", [1, 2, 5, 6, 12])
 def test_the_moving_average_is_scipy_ndimages_uniform_filter(window):
-    """The cars' loads averaged over a bridge step (railbridge.load_models.passage_loads)."""
+    """The cars' loads averaged over a bridge step (railbridge.loads.load_models.passage_loads)."""
     from scipy.ndimage import uniform_filter1d
 
-    from railbridge.load_models import moving_average
+    from railbridge.loads.load_models import moving_average
 
     values = np.random.default_rng(window).standard_normal(3001) * 1e5 + 6e4
     theirs = uniform_filter1d(values, size=window, mode="nearest")

@@ -23,9 +23,9 @@ import math
 import numpy as np
 import pytest
 
-from railbridge.axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_resonant_speeds
 from railbridge.bridge.simple_span import SimpleSpan, point_load_deflection, simple_span_passage
 from railbridge.errors import ParameterError
+from railbridge.loads.axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_resonant_speeds
 from railbridge.verification import (
     CALDINTAV_A1_HEAD,
     CALDINTAV_A1_TAIL,
@@ -85,7 +85,7 @@ def test_passage_equals_an_exact_modal_superposition(number, speed):
 
 
 def test_a_crawling_train_gives_the_static_deflection():
-    from railbridge.axle_trains import AxleTrain
+    from railbridge.loads.axle_trains import AxleTrain
 
     pair = AxleTrain("two axles", positions=np.array([0.0, 3.0]), loads=np.array([2e5, 1e5]))
     # slow enough that the vibration a moving load starts, of relative order V / (2 n_0 L)
@@ -141,7 +141,7 @@ caldintav's list, AVE S-103 from Goicolea (2014) (the research notes of shared/C
 
 @pytest.mark.parametrize("name", sorted(REAL_TRAINS))
 def test_real_trains_have_their_published_axles_length_and_weight(name):
-    from railbridge.axle_trains import load_axle_train
+    from railbridge.loads.axle_trains import load_axle_train
 
     train = load_axle_train(name)
     axles, length, weight = REAL_TRAINS[name]
@@ -152,7 +152,7 @@ def test_real_trains_have_their_published_axles_length_and_weight(name):
 
 
 def test_a_bad_axle_group_is_refused_by_name(tmp_path):
-    from railbridge.axle_trains import load_axle_train
+    from railbridge.loads.axle_trains import load_axle_train
 
     path = tmp_path / "bad.toml"
     path.write_text(
@@ -172,7 +172,7 @@ CANCELLATION = 0.01
 
 @pytest.mark.parametrize("span", [SPAN, SimpleSpan(30.0, 4.0, 20_000.0, 0.015)], ids=["20m", "30m"])
 def test_der_against_the_time_integration_at_resonance(span):
-    from railbridge.bridge.simple_span import der_acceleration
+    from railbridge.codes.simplified import der_acceleration
 
     peaks = {}
     for number in sorted(HSLM_A):
@@ -201,7 +201,7 @@ side); the lower end allows the -1.5 %."""
 
 @pytest.mark.parametrize("span", [SPAN, SimpleSpan(30.0, 4.0, 20_000.0, 0.015)], ids=["20m", "30m"])
 def test_lir_against_the_time_integration_at_resonance(span):
-    from railbridge.bridge.simple_span import der_acceleration, lir_acceleration
+    from railbridge.codes.simplified import der_acceleration, lir_acceleration
 
     differences = []
     for number in sorted(HSLM_A):
@@ -223,8 +223,8 @@ def test_lir_of_one_axle_is_its_residual_vibration():
     # time integration (undamped; 400 steps a period, as Newmark's period error shifts the
     # phase w L / 2 V on which the residual depends: 0.9 % at the default 80), against the
     # closed form 8 P A / (m lambda)
-    from railbridge.axle_trains import AxleTrain
-    from railbridge.bridge.simple_span import lir_acceleration
+    from railbridge.codes.simplified import lir_acceleration
+    from railbridge.loads.axle_trains import AxleTrain
 
     span = SimpleSpan(20.0, 5.0, 15_000.0, 0.0)
     force = AxleTrain("one", np.array([0.0]), np.array([170e3]))
@@ -238,7 +238,7 @@ def test_lir_of_one_axle_is_its_residual_vibration():
 
 
 def test_hslm_b_forces_spacing_and_weight():
-    from railbridge.axle_trains import HSLM_B_FORCE, hslm_b
+    from railbridge.loads.axle_trains import HSLM_B_FORCE, hslm_b
 
     train = hslm_b(12, 2.75)
     assert train.number_of_axles == 12

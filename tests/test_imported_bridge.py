@@ -109,8 +109,8 @@ def test_the_coupled_interaction_on_imported_modes_against_the_independent_ode(t
 def test_the_en1991_sweep_on_imported_modes_against_our_beams(tmp_path):
     # the same damping mode by mode (the beam's Rayleigh ratios in the file): measured 2.6e-4
     # on the acceleration, 1.6e-4 on the deflection, against our beam's modal sweep
-    from railbridge.axle_trains import hslm_a_trains
-    from railbridge.en1991 import check_damping, imported_train_sweep, train_sweep
+    from railbridge.codes.dynamic_check import check_damping, imported_train_sweep, train_sweep
+    from railbridge.loads.axle_trains import hslm_a_trains
 
     bridge = load_bridge("box-girder-36m")
     model = beam_model(bridge)
@@ -137,8 +137,13 @@ def test_the_check_on_an_imported_two_span_deck(tmp_path):
     # the beam's Rayleigh damping mode by mode, the same sweep (the check itself damps every
     # imported mode with the code's ratio, our beam by Rayleigh's fit at n0 and the counting
     # frequency: measured 13 % apart in the peak acceleration near resonance)
-    from railbridge.axle_trains import hslm_a_trains
-    from railbridge.en1991 import check_bridge, check_damping, imported_train_sweep, train_sweep
+    from railbridge.codes.dynamic_check import (
+        check_bridge,
+        check_damping,
+        imported_train_sweep,
+        train_sweep,
+    )
+    from railbridge.loads.axle_trains import hslm_a_trains
 
     bridge = load_bridge("box-girder-2x18m")
     model = beam_model(bridge)

@@ -237,9 +237,9 @@ def test_a_two_span_beam_from_opensees_against_the_closed_form_and_our_multi_spa
     ops = pytest.importorskip(
         "openseespy.opensees", reason="openseespy not installed (the 'opensees' extra)"
     )
-    from railbridge.bridge.moving_loads import MovingLoads
     from railbridge.bridge.opensees_export import build_opensees_beam, export_opensees_modes
     from railbridge.bridge.passage import solve_passage
+    from railbridge.loads.moving_loads import MovingLoads
 
     bridge = load_bridge("box-girder-2x18m")
     model = beam_model(bridge)

@@ -22,11 +22,11 @@ import pytest
 from railbridge.bridge.simple_span import SimpleSpan
 from railbridge.constants import STANDARD_GRAVITY
 from railbridge.errors import ParameterError
-from railbridge.interaction import SprungMass, sprung_mass_crossing
+from railbridge.interaction.sprung_mass import MovingOscillator, sprung_mass_crossing
 from railbridge.verification import moving_mass_ode, sprung_mass_ode
 
 BEAM = SimpleSpan.from_stiffness(25.0, 2.87e9 * 2.9, 2303.0)
-VEHICLE = SprungMass(5750.0, 1595e3)
+VEHICLE = MovingOscillator(5750.0, 1595e3)
 SPEED = 100 / 3.6
 MODES = 10
 
@@ -69,7 +69,7 @@ def test_the_sprung_mass_benchmark_against_an_independent_ode_solution():
 
 
 def test_a_soft_suspension_is_a_moving_force():
-    soft = SprungMass(VEHICLE.mass, VEHICLE.mass * (2 * math.pi * 0.05) ** 2)  # 0.05 Hz
+    soft = MovingOscillator(VEHICLE.mass, VEHICLE.mass * (2 * math.pi * 0.05) ** 2)  # 0.05 Hz
     result = sprung_mass_crossing(BEAM, soft, SPEED, modes=MODES)
     summary = result.summary()
     assert summary["peak_midspan_deflection_m"] == pytest.approx(
@@ -78,7 +78,7 @@ def test_a_soft_suspension_is_a_moving_force():
 
 
 def test_a_stiff_suspension_is_a_moving_mass():
-    stiff = SprungMass(VEHICLE.mass, 1e11)
+    stiff = MovingOscillator(VEHICLE.mass, 1e11)
     result = sprung_mass_crossing(BEAM, stiff, SPEED, modes=MODES)
     reference = oracle_moving_mass(VEHICLE.mass, SPEED)
     assert result.summary()["peak_midspan_deflection_m"] == pytest.approx(
@@ -87,8 +87,8 @@ def test_a_stiff_suspension_is_a_moving_mass():
 
 
 def test_bad_input_is_refused():
-    with pytest.raises(ParameterError, match=r"SprungMass.stiffness must be > 0 \[N/m\]"):
-        SprungMass(1000.0, -1.0)
+    with pytest.raises(ParameterError, match=r"MovingOscillator.stiffness must be > 0 \[N/m\]"):
+        MovingOscillator(1000.0, -1.0)
     with pytest.raises(ParameterError, match=r"speed must be > 0 \[m/s\]"):
         sprung_mass_crossing(BEAM, VEHICLE, 0.0)
 
@@ -166,7 +166,7 @@ def test_contact_unloading_and_a_tensile_contact_force_is_reported():
     assert not unloading["tensile"]
     # a heavy, stiffly sprung vehicle fast over a soft beam would lift its wheel (Delta Q / Q_0
     # above 1): said, not modelled
-    heavy = SprungMass(1e5, 1e8)
+    heavy = MovingOscillator(1e5, 1e8)
     with pytest.warns(RailbridgeWarning, match=r"contact force would be tensile .* from t = "):
         lifted = sprung_mass_crossing(
             SimpleSpan.from_stiffness(25.0, 2.87e9 * 0.05, 2303.0), heavy, 60.0, modes=6
@@ -186,7 +186,8 @@ def test_the_paper_car_coupled_to_the_fe_beam_against_its_linear_model_on_closed
     # modes to 130 Hz (six), coupled; oracle: the car's linear model in numpy on the closed-form
     # modes of the same beam, by solve_ivp (railbridge.verification.coupled_vehicle_ode)
     from railbridge.bridge import beam_model, load_bridge
-    from railbridge.interaction import beam_deck, coupled_crossing
+    from railbridge.interaction.crossing import coupled_crossing
+    from railbridge.interaction.deck import beam_deck
     from railbridge.vehicles.registry import load_vehicle
     from railbridge.verification import coupled_vehicle_ode
 
@@ -211,7 +212,8 @@ def test_the_paper_car_coupled_to_the_fe_beam_against_its_linear_model_on_closed
 
 def test_any_vehicle_type_couples_like_the_dedicated_sprung_mass():
     # the registered sprung-mass type through the general coupling equals sprung_mass_crossing
-    from railbridge.interaction import closed_form_deck, coupled_crossing
+    from railbridge.interaction.crossing import coupled_crossing
+    from railbridge.interaction.deck import closed_form_deck
     from railbridge.vehicles.registry import load_vehicle
 
     vehicle = load_vehicle("sprung-mass")
@@ -221,7 +223,7 @@ def test_any_vehicle_type_couples_like_the_dedicated_sprung_mass():
     general = coupled_crossing(deck, vehicle, SPEED, time_step=2.5e-5)
     dedicated = sprung_mass_crossing(
         BEAM,
-        SprungMass(body.mass, spring.stiffness[2], spring.damping[2]),
+        MovingOscillator(body.mass, spring.stiffness[2], spring.damping[2]),
         SPEED,
         modes=MODES,
         time_step=2.5e-5,
@@ -241,7 +243,8 @@ def test_a_train_coupled_every_car_on_the_deck_at_once():
     import dataclasses
 
     from railbridge.bridge import beam_model, load_bridge
-    from railbridge.interaction import beam_deck, coupled_crossing
+    from railbridge.interaction.crossing import coupled_crossing
+    from railbridge.interaction.deck import beam_deck
     from railbridge.vehicles.train import load_train
     from railbridge.verification import coupled_vehicle_ode
 
@@ -290,7 +293,8 @@ def test_the_coupled_cars_time_step_convergence():
     # not h^2 (the scheme's order on smooth motion): each wheel's vertical velocity jumps where it
     # meets the deck's end slope, and the constraint takes the jump within one step
     from railbridge.bridge import load_bridge
-    from railbridge.interaction import closed_form_deck, coupled_crossing
+    from railbridge.interaction.crossing import coupled_crossing
+    from railbridge.interaction.deck import closed_form_deck
     from railbridge.vehicles.registry import load_vehicle
     from railbridge.verification import coupled_vehicle_ode
 

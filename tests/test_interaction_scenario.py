@@ -1,13 +1,14 @@
 """The coupled scenario (``[passage] interaction = "coupled"``) against independent solutions.
 
-The run iterates between the cars and the bridge (:func:`railbridge.interaction.couple_train`):
-the cars' rigid-deck runs in Exudyn plus their linear model's response to the deck's motion under
-their wheels, the bridge (FE or modal, in Exudyn or Newmark's recurrence) under their loads. The
-oracle is :func:`railbridge.verification.coupled_vehicle_ode`: the cars' linear model coupled to
-the closed-form modes of the same simply supported beam in one ODE system, integrated by
-``solve_ivp`` (DOP853, rtol 1e-8): no Exudyn, no iteration, no FE beam. For it the deck is
-undamped and the track on the deck's axis (the oracle has neither damping nor torsion), the
-rails smooth, g = 9.80665 m/s^2.
+The run iterates between the cars and the bridge
+(:func:`railbridge.interaction.iteration.couple_train`): the cars' rigid-deck runs in Exudyn plus
+their linear model's response to the deck's motion under their wheels, the bridge (FE or modal, in
+Exudyn or Newmark's recurrence) under their loads. The oracle is
+:func:`railbridge.verification.coupled_vehicle_ode`: the cars' linear model coupled to the
+closed-form modes of the same simply supported beam in one ODE system, integrated by ``solve_ivp``
+(DOP853, rtol 1e-8): no Exudyn, no iteration, no FE beam. For it the deck is undamped and the track
+on the deck's axis (the oracle has neither damping nor torsion), the rails smooth, g = 9.80665
+m/s^2.
 """
 
 from __future__ import annotations

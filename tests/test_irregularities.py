@@ -16,7 +16,8 @@ import numpy as np
 import pytest
 
 from railbridge.errors import ParameterError
-from railbridge.irregularities import (
+from railbridge.parameters import Meta, catalogue, models_directory
+from railbridge.track.irregularities import (
     IrregularitySet,
     Notch,
     Undulation,
@@ -24,7 +25,6 @@ from railbridge.irregularities import (
     load_irregularities,
     wheel_notch,
 )
-from railbridge.parameters import Meta, catalogue, models_directory
 
 ROUNDING = 1e-12
 """Tolerance for values computed in closed form, only round-off apart [m]."""
@@ -432,7 +432,7 @@ def test_missing_key_and_unknown_name(tmp_path):
 def test_shift_phases_moves_every_undulation_along_the_track():
     """Closed form: A sin(2 pi x / lambda + phi + d) = A sin(2 pi (x + s) / lambda + phi),
     s = d lambda / (2 pi)."""
-    from railbridge.irregularities import shift_phases
+    from railbridge.track.irregularities import shift_phases
 
     base = load_irregularities("paper-n5")
     shift = 0.7

@@ -1,4 +1,4 @@
-"""The static checks under Load Model 71 (:mod:`railbridge.lm71`) against closed forms.
+"""The static checks under Load Model 71 (:mod:`railbridge.codes.lm71`) against closed forms.
 
 Oracles, independent of the production path (in :mod:`railbridge.verification`, the manual's):
 the simply supported Euler-Bernoulli beam's mid-span deflection influence line a (3 L^2 - 4 a^2)
@@ -13,8 +13,8 @@ from __future__ import annotations
 import pytest
 
 from railbridge.bridge import load_bridge
+from railbridge.codes.lm71 import lm71_check, twist_limit
 from railbridge.errors import ParameterError
-from railbridge.lm71 import lm71_check, twist_limit
 
 
 def test_the_deflection_and_twist_under_lm71_against_the_closed_forms():

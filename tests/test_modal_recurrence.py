@@ -69,7 +69,7 @@ def test_the_recurrence_equals_newmarks_loop():
 def test_the_recurrence_equals_exudyn_on_the_paper_passage():
     from railbridge.analysis import run_scenario
     from railbridge.bridge.modal_passage import modal_basis
-    from railbridge.bridge.moving_loads import ElementLoads
+    from railbridge.loads.moving_loads import ElementLoads
     from railbridge.scenario import load_scenario
 
     scenario = load_scenario("paper-n5")

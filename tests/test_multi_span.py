@@ -20,11 +20,11 @@ import pytest
 
 from railbridge.bridge import BeamModel, beam_modes, load_bridge
 from railbridge.bridge.modal_passage import solve_modal_passage
-from railbridge.bridge.moving_loads import MovingLoads
 from railbridge.bridge.passage import solve_passage
 from railbridge.bridge.sections import Readings
-from railbridge.codes import en1991_determinant_length
+from railbridge.codes.en1991 import en1991_determinant_length
 from railbridge.errors import ParameterError
+from railbridge.loads.moving_loads import MovingLoads
 from railbridge.verification import three_moment_reactions
 
 CLAMPED_PINNED = 3.926602312
@@ -153,8 +153,8 @@ def test_bad_spans_are_refused():
 
 
 def test_the_check_reads_every_span_and_uses_the_continuous_determinant_length():
-    from railbridge.axle_trains import AxleTrain
-    from railbridge.en1991 import check_bridge
+    from railbridge.codes.dynamic_check import check_bridge
+    from railbridge.loads.axle_trains import AxleTrain
 
     bridge = load_bridge("box-girder-2x18m")
     force = 200e3

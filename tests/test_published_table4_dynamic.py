@@ -90,7 +90,7 @@ def test_a_car_nearly_standing_on_the_span(gravity):
     car crossing at 1 m/s on perfect track; with its centre at mid-span the condensed model's
     mid-span moment is W L / 4, the wheel-by-wheel model's the sum of the wheel loads times the
     mid-span influence line (x / 2 for x <= L / 2), each beside the self weight's q L^2 / 8."""
-    from railbridge.irregularities import load_irregularities
+    from railbridge.track.irregularities import load_irregularities
 
     base = load_scenario("paper-n5")
     composition = dataclasses.replace(base.train.composition, number_of_units=1, cars_per_unit=1)

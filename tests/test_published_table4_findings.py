@@ -27,9 +27,9 @@ import pytest
 
 from railbridge.analysis import run_scenario
 from railbridge.assessment import quasi_static_for
-from railbridge.irregularities import load_irregularities, shift_phases
 from railbridge.quantities import TABLE4_QUANTITIES
 from railbridge.scenario import load_scenario
+from railbridge.track.irregularities import load_irregularities, shift_phases
 
 PHASES = 8
 """Equal shifts of the undulations' phase over which the envelope is taken."""

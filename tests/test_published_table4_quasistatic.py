@@ -53,7 +53,7 @@ from railbridge.assessment.quasistatic import (
     quasi_static_analysis,
     static_train_response,
 )
-from railbridge.codes import (
+from railbridge.codes.nbr7187 import (
     NBR7187_LATERAL_FRACTION,
     nbr7187_impact_coefficient,
     nbr7187_lateral_force,
@@ -161,7 +161,7 @@ def _imports_exudyn(module: str) -> bool:
 
 def test_the_code_modules_do_not_import_exudyn():
     assert not _imports_exudyn("railbridge.codes")
-    assert not _imports_exudyn("railbridge.assessment.checks")
+    assert not _imports_exudyn("railbridge.codes.en1990")
 
 
 @pytest.mark.parametrize("name", NAMES)

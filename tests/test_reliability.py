@@ -25,18 +25,18 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from railbridge.axle_trains import load_axle_train
 from railbridge.bridge.files import load_bridge
 from railbridge.budget import check_budget, estimate
 from railbridge.cli import EXIT_BAD_INPUT, EXIT_DONE, EXIT_FAILED_SCENARIOS, EXIT_INTERRUPTED
 from railbridge.errors import ParameterError, RailbridgeWarning
 from railbridge.io import json_text
-from railbridge.irregularities import load_irregularities
+from railbridge.loads.axle_trains import load_axle_train
 from railbridge.parameters import load_published, models_directory
 from railbridge.scenario import load_scenario
 from railbridge.study import ScenarioStore, study_spec, sweep
 from railbridge.study.executors import LocalPool, start_worker
 from railbridge.study.spec import load_spec, table_columns
+from railbridge.track.irregularities import load_irregularities
 from railbridge.vehicles.registry import load_vehicle
 from railbridge.vehicles.train import load_train
 

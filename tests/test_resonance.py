@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from railbridge import ParameterError
-from railbridge.resonance import nearest_mode, passage_resonance
+from railbridge.assessment.resonance import nearest_mode, passage_resonance
 
 FREQUENCIES = (3.3193, 9.5078, 13.277)
 LABELS = ("vertical bending 1", "lateral bending 1", "vertical bending 2")

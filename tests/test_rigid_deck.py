@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from railbridge.irregularities import IrregularitySet, load_irregularities
-from railbridge.loads import condense, expand_resultant
+from railbridge.loads.condensation import condense, expand_resultant
+from railbridge.track.irregularities import IrregularitySet, load_irregularities
 from railbridge.vehicles import RunOptions, run_on_rigid_deck
 from railbridge.verification import (
     fitted_phasor,

@@ -285,9 +285,10 @@ def test_paper_sweep_rows_equal_single_runs(tmp_path):
 
 
 def test_phase_shift_parameter_moves_every_undulation():
-    """The virtual path shifts all undulations together (railbridge.irregularities.shift_phases)."""
-    from railbridge.irregularities import shift_phases
+    """The virtual path shifts all undulations together
+    (railbridge.track.irregularities.shift_phases)."""
     from railbridge.study.spec import PHASE_SHIFT_PATH, get_values
+    from railbridge.track.irregularities import shift_phases
 
     base = load_scenario(QUICK)
     shifted = apply(base, {PHASE_SHIFT_PATH: 0.9})

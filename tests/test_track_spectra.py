@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from railbridge.errors import ParameterError
-from railbridge.track_spectra import (
+from railbridge.track.spectra import (
     COMPONENTS,
     band_variance,
     csv_spectrum,
@@ -168,7 +168,7 @@ def test_bad_sampling_input_is_refused():
 
 
 def test_a_random_track_in_an_irregularity_file_adds_to_its_undulations(tmp_path):
-    from railbridge.irregularities import load_irregularities
+    from railbridge.track.irregularities import load_irregularities
 
     path = tmp_path / "mixed.toml"
     path.write_text(
@@ -206,7 +206,7 @@ length = 400.0
 
 
 def test_a_measured_profile_is_read_and_interpolated(tmp_path):
-    from railbridge.irregularities import load_irregularities
+    from railbridge.track.irregularities import load_irregularities
 
     (tmp_path / "measured.csv").write_text(
         "x [m],left vertical [mm],right vertical [mm],left lateral [mm],right lateral [mm]\n"
@@ -221,7 +221,7 @@ def test_a_measured_profile_is_read_and_interpolated(tmp_path):
     with pytest.raises(ParameterError, match="covers"):
         measured.rail("left", "vertical", [25.0])
     (tmp_path / "measured.csv").write_text("x [m],left vertical [in]\n0,0\n1,1\n")
-    from railbridge.irregularities import _measured_profile
+    from railbridge.track.irregularities import _measured_profile
 
     _measured_profile.cache_clear()
     with pytest.raises(ParameterError, match="left vertical"):
@@ -232,9 +232,9 @@ def test_a_scenario_on_a_random_track_through_the_whole_chain():
     import dataclasses
 
     from railbridge.analysis import run_scenario
-    from railbridge.irregularities import load_irregularities
     from railbridge.scenario import load_scenario
     from railbridge.study.spec import apply
+    from railbridge.track.irregularities import load_irregularities
 
     base = load_scenario("paper-n5")
     case = dataclasses.replace(

@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 from railbridge import RailbridgeWarning
-from railbridge.irregularities import IrregularitySet, Notch, load_irregularities
 from railbridge.parameters import Meta
 from railbridge.scenario import load_scenario
+from railbridge.track.irregularities import IrregularitySet, Notch, load_irregularities
 from railbridge.vehicles import RunOptions, choose_time_step, run_on_rigid_deck
 from railbridge.vehicles.train_run import run_train
 

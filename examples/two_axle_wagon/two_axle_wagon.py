@@ -8,7 +8,8 @@ passengers: its body's role is ``"other"``, so railbridge's comfort check report
 apply.
 
 This module is what a third party writes to extend railbridge: parameter dataclasses declared
-with :func:`railbridge.parameters.quantity`, a :class:`railbridge.vehicles.VehicleType` subclass,
+with :func:`railbridge.parameters.quantity_field`, a :class:`railbridge.vehicles.VehicleType`
+subclass,
 and (in ``pyproject.toml``) the entry point that makes the command line and sweep workers see
 it::
 
@@ -26,7 +27,7 @@ from pathlib import Path
 from typing import ClassVar
 
 from railbridge.errors import ParameterError
-from railbridge.parameters import Meta, Parameters, quantity
+from railbridge.parameters import Meta, Parameters, quantity_field
 from railbridge.vehicles import BodySpec, SuspensionSpec, VehicleType, WheelSpec
 
 __all__ = ["TwoAxleWagon", "WagonBody", "WagonGeometry", "WagonParameters", "WagonSuspension"]
@@ -46,10 +47,10 @@ class WagonBody(Parameters):
         Principal moments of inertia about its centre of gravity [kg m^2].
     """
 
-    mass: float = quantity("kg")
-    roll_inertia: float = quantity("kg m^2")
-    pitch_inertia: float = quantity("kg m^2")
-    yaw_inertia: float = quantity("kg m^2")
+    mass: float = quantity_field("kg")
+    roll_inertia: float = quantity_field("kg m^2")
+    pitch_inertia: float = quantity_field("kg m^2")
+    yaw_inertia: float = quantity_field("kg m^2")
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,10 +65,10 @@ class WagonSuspension(Parameters):
         Equivalent viscous damping [N s/m].
     """
 
-    vertical_stiffness: float = quantity("N/m")
-    lateral_stiffness: float = quantity("N/m")
-    vertical_damping: float = quantity("N s/m", "non_negative")
-    lateral_damping: float = quantity("N s/m", "non_negative")
+    vertical_stiffness: float = quantity_field("N/m")
+    lateral_stiffness: float = quantity_field("N/m")
+    vertical_damping: float = quantity_field("N s/m", "non_negative")
+    lateral_damping: float = quantity_field("N s/m", "non_negative")
 
 
 @dataclass(frozen=True, slots=True)
@@ -86,10 +87,10 @@ class WagonGeometry(Parameters):
         Lateral half-spacing of the wheel contact points and the axle boxes [m].
     """
 
-    length_over_buffers: float = quantity("m")
-    wheelbase: float = quantity("m")
-    centre_of_gravity_height: float = quantity("m")
-    half_gauge: float = quantity("m")
+    length_over_buffers: float = quantity_field("m")
+    wheelbase: float = quantity_field("m")
+    centre_of_gravity_height: float = quantity_field("m")
+    half_gauge: float = quantity_field("m")
 
     def _check(self) -> None:
         if self.wheelbase >= self.length_over_buffers:

@@ -1,11 +1,13 @@
-"""Assessment of dynamic results against the design codes.
+"""Assessment of dynamic results against the design codes (whose formulas and checks are in
+:mod:`railbridge.codes`).
 
 - :mod:`~railbridge.assessment.quasistatic`: the quasi-static analysis of a train crossing the
   deck with a code's coefficients, the static train response, the dynamic amplification;
-- :mod:`~railbridge.assessment.checks`: the serviceability checks of EN 1990 Annex A2 (pure);
+- :mod:`~railbridge.assessment.resonance`: the interaction forces' frequencies beside the car's
+  and the bridge's modes (pure);
 - :mod:`~railbridge.assessment.assess`: a run's results judged against its scenario's code.
 
-Names are loaded from their modules on first use, so that the checks import alone.
+Names are loaded from their modules on first use, so that the pure modules import alone.
 """
 
 from __future__ import annotations
@@ -18,8 +20,9 @@ _NAMES = {
     "assess_passage": "assess",
     "quasi_static_for": "assess",
     "static_response_for": "assess",
-    "CheckResult": "checks",
-    "design_checks": "checks",
+    "interaction_frequencies": "resonance",
+    "nearest_mode": "resonance",
+    "passage_resonance": "resonance",
     "PAPER_CRITICAL_POSITIONS": "quasistatic",
     "AmplificationRow": "quasistatic",
     "QuasiStaticExtreme": "quasistatic",

@@ -2,7 +2,7 @@
 checks.
 
 Orchestration only, on :mod:`railbridge.assessment.quasistatic`, :mod:`railbridge.codes` and
-:mod:`railbridge.assessment.checks`; :func:`railbridge.analysis.run_scenario` calls it, so that a
+:mod:`railbridge.codes.en1990`; :func:`railbridge.analysis.run_scenario` calls it, so that a
 run carries its assessment:
 
 - the quasi-static analysis of the scenario's train with its code's impact coefficient and
@@ -28,10 +28,10 @@ from typing import Any
 
 import numpy as np
 
-from ..codes import code_coefficients
+from ..codes.en1990 import CheckResult, design_checks
+from ..codes.impact import code_coefficients
 from ..quantities import TABLE4, DeckAcceleration
 from ..scenario import Scenario
-from .checks import CheckResult, design_checks
 from .quasistatic import (
     AmplificationRow,
     QuasiStaticResult,

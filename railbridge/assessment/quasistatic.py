@@ -15,9 +15,9 @@ Quasi-static analysis (the paper's section 3, its Table 4 first column)
 
 Load models
     ``"condensed"`` (the paper's): each car's static loads condensed at its centre of gravity
-    (:func:`railbridge.loads.condense` of its static wheel loads), at the track's eccentricity
-    plus the centre of gravity's lateral offset. ``"wheels"``: each wheel's static load at its own
-    position and rail.
+    (:func:`railbridge.loads.condensation.condense` of its static wheel loads), at the track's
+    eccentricity plus the centre of gravity's lateral offset. ``"wheels"``: each wheel's static load
+    at its own position and rail.
 
 Static wheel loads
     The static solution of the assembled vehicle
@@ -68,12 +68,12 @@ from ..arguments import choice, number
 from ..bridge.beam import BeamModel, beam_model
 from ..bridge.imported import ImportedBridge
 from ..bridge.imported_passage import imported_histories, static_imported_response
-from ..bridge.moving_loads import LOAD_SCHEMES, LoadScheme, MovingLoads, nodal_loads
 from ..bridge.parameters import Bridge
 from ..bridge.sections import quantity_histories, quantity_readings, read
-from ..codes import code_coefficients
+from ..codes.impact import code_coefficients
 from ..errors import ParameterError
-from ..load_models import LOAD_MODELS, LoadModel, load_points, static_loads
+from ..loads.load_models import LOAD_MODELS, LoadModel, load_points, static_loads
+from ..loads.moving_loads import LOAD_SCHEMES, LoadScheme, MovingLoads, nodal_loads
 from ..quantities import TABLE4, units_of
 from ..results import Result, extreme_index
 from ..vehicles.assembly import static_wheel_loads
@@ -220,7 +220,7 @@ class AmplificationRow:
     dynamic_amplification : float
         max |dynamic - self weight| / max |static train response| [-]; NaN if undefined.
     code : str
-        Code name (a key of :func:`railbridge.codes.code_coefficients`).
+        Code name (a key of :func:`railbridge.codes.impact.code_coefficients`).
     coefficient : float
         The code's coefficient [-].
     covered : bool or None
@@ -429,7 +429,7 @@ def quasi_static_analysis(
         The train.
     impact_coefficient : float
         Factor on the vertical static loads, >= 1 [-] (e.g.
-        :func:`railbridge.codes.nbr7187_impact_coefficient`).
+        :func:`railbridge.codes.nbr7187.nbr7187_impact_coefficient`).
     lateral_fraction : float
         Lateral force per car as a fraction of the heaviest static axle load, in [0, 1) [-]
         (NBR 7187: 0.2); not multiplied by the impact coefficient.
@@ -447,7 +447,7 @@ def quasi_static_analysis(
         Step of the first car's position, in (0, 0.5] [m]; positions are multiples of it.
     scheme : {"consistent", "node"}
         How a load between two nodes reaches the beam (see
-        :func:`railbridge.bridge.moving_loads.nodal_loads`).
+        :func:`railbridge.loads.moving_loads.nodal_loads`).
     lateral_direction : {1, -1}
         Direction of the lateral force: +1 to the left (+y), -1 to the right. The code's force
         acts either way; which way is unfavourable for the torsion depends on its lever: with
@@ -680,7 +680,7 @@ def compare_with_codes(
     -------
     tuple of AmplificationRow
         Quantity by quantity, code by code (codes in the order of
-        :func:`railbridge.codes.code_coefficients`).
+        :func:`railbridge.codes.impact.code_coefficients`).
     """
     if not isinstance(amplification, Mapping):
         raise ParameterError(

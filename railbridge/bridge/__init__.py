@@ -1,5 +1,5 @@
 """The bridge deck: its parameters, the 3D beam (pure numpy/scipy), its modes and damping, the
-moving loads, the section results, and the passage in Exudyn.
+section results, and the passage in Exudyn (the loads it carries are in :mod:`railbridge.loads`).
 
 - :mod:`~railbridge.bridge.parameters`: a beam's bridge file (:class:`Bridge`);
 - :mod:`~railbridge.bridge.files`: any bridge file (:func:`load_bridge`): a beam, a deck of
@@ -7,7 +7,6 @@ moving loads, the section results, and the passage in Exudyn.
 - :mod:`~railbridge.bridge.beam`: element matrices and assembly (:class:`BeamModel`);
 - :mod:`~railbridge.bridge.modes`: the deck's modes (:func:`beam_modes`);
 - :mod:`~railbridge.bridge.damping`: Rayleigh damping;
-- :mod:`~railbridge.bridge.moving_loads`: loads travelling along the deck onto the beam's nodes;
 - :mod:`~railbridge.bridge.sections`: section forces, displacements, the reported quantities;
 - :mod:`~railbridge.bridge.exudyn_model`, :mod:`~railbridge.bridge.passage`,
   :mod:`~railbridge.bridge.modal_passage`: the deck in Exudyn, its FE and its modal passage
@@ -19,7 +18,6 @@ from .beam import BeamModel, RotaryInertia, beam_model, element_matrices
 from .damping import RayleighDamping, bridge_rayleigh, rayleigh_coefficients, rayleigh_damping_ratio
 from .files import load_bridge
 from .modes import BeamModes, beam_modes, beam_modes_below, classify_modes
-from .moving_loads import LoadScheme, MovingLoads, nodal_loads
 from .parameters import (
     DOF_NAMES,
     Bridge,
@@ -59,10 +57,8 @@ __all__ = [
     "BridgeResponse",
     "BridgeSection",
     "BridgeSystem",
-    "LoadScheme",
     "Material",
     "ModalResponse",
-    "MovingLoads",
     "RayleighDamping",
     "RotaryInertia",
     "Readings",
@@ -78,7 +74,6 @@ __all__ = [
     "element_matrices",
     "exudyn_beam_modes",
     "load_bridge",
-    "nodal_loads",
     "quantity_histories",
     "rayleigh_coefficients",
     "rayleigh_damping_ratio",

@@ -19,11 +19,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
+from ..loads.moving_loads import LoadScheme, MovingLoads
 from .beam import beam_model
 from .damping import bridge_rayleigh
 from .imported import FORCE_KEYS, key_unit, reaction_unit
 from .modes import beam_modes
-from .moving_loads import LoadScheme, MovingLoads
 from .passage import BridgeResponse, solve_passage
 from .sections import SECTION_FORCES, Readings
 

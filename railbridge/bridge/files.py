@@ -25,7 +25,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import ParameterError
-from ..parameters import Meta, Parameters, build_table, quantity, read_toml, resolve
+from ..parameters.catalogue import read_toml, resolve
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field
 from .chain import CHAIN_SECTIONS
 from .imported import (
     ImportedBridge,
@@ -70,8 +71,8 @@ class ChainSource(Parameters):
     """
 
     decks: tuple[str, ...]
-    modes_per_deck: int = quantity("-", default=40, bounds=(1, 2000))
-    damping_ratio: float | None = quantity("-", "fraction", default=None, usual=(0.002, 0.1))
+    modes_per_deck: int = quantity_field("-", default=40, bounds=(1, 2000))
+    damping_ratio: float | None = quantity_field("-", "fraction", default=None, usual=(0.002, 0.1))
 
     def _check(self) -> None:
         if len(self.decks) < 2:
@@ -157,7 +158,7 @@ def _load_chain(path: Path, document: dict[str, Any]) -> ImportedBridge:
             f"{path}: [geometry] of a chain takes track_eccentricity only: its supports, "
             "length and continuity are its decks'"
         )
-    from ..parameters import resolve_reference
+    from ..parameters.catalogue import resolve_reference
 
     decks = []
     for k, name in enumerate(source.decks, start=1):

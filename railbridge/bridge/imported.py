@@ -57,7 +57,7 @@ import numpy as np
 from ..arguments import suggest
 from ..errors import ParameterError
 from ..io import write_json
-from ..parameters import Meta, Parameters, build_table, quantity
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field
 
 __all__ = [
     "FORMAT",
@@ -218,7 +218,7 @@ class ImportedModes:
     @property
     def counting_frequency(self) -> float:
         """EN 1990 A2.4.4.2.1(4)'s max(30 Hz, 1.5 f_1, f_3) of the vertical modes [Hz]."""
-        from ..codes import en1990_acceleration_frequency
+        from ..codes.en1990 import en1990_acceleration_frequency
 
         if self.counting is not None:
             return self.counting
@@ -495,7 +495,7 @@ class ModesSource(Parameters):
     """
 
     file: str
-    damping_ratio: float | None = quantity("-", "fraction", default=None, usual=(0.002, 0.1))
+    damping_ratio: float | None = quantity_field("-", "fraction", default=None, usual=(0.002, 0.1))
 
     def _check(self) -> None:
         if not self.file.strip():
@@ -525,11 +525,11 @@ class ImportedGeometry(Parameters):
         EN 1991-2's determinant length (Table 6.2) and Figure 6.9's branch.
     """
 
-    track_eccentricity: float = quantity(
+    track_eccentricity: float = quantity_field(
         "m", "any", default=0.0, bounds=(-20.0, 20.0), usual=(-5.0, 5.0)
     )
-    supports: tuple[float, ...] = quantity("m", "non_negative", default=())
-    span_length: float | None = quantity("m", default=None, bounds=(0.5, 5000.0))
+    supports: tuple[float, ...] = quantity_field("m", "non_negative", default=())
+    span_length: float | None = quantity_field("m", default=None, bounds=(0.5, 5000.0))
     continuous: bool = True
 
     def _check(self) -> None:

@@ -62,7 +62,7 @@ def beam_modes_file(
     statics at the nodes and, for each section at a node, at a point just inside the element
     its force is read on (:func:`_inside_stations`: there the load on that element enters the
     section force, the line's jump), where the shapes are the elements' interpolation."""
-    from .moving_loads import ElementLoads, MovingLoads
+    from ..loads.moving_loads import ElementLoads, MovingLoads
     from .parameters import DOF_NAMES
     from .sections import SECTION_FORCES, Readings, read
 
@@ -402,7 +402,7 @@ class ImportedSampler:
     """The deck's motion under every wheel input of a train over imported modes, step by step:
     (n_t, n_inputs, n_cars) the vertical motion under each wheel's rail (uz + y rx) and the
     lateral one at the rails' height (uy - h rx), from the modal coordinates (the counterpart of
-    :class:`railbridge.interaction.DeckSampler` for a beam).
+    :class:`railbridge.interaction.iteration.DeckSampler` for a beam).
 
     Parameters
     ----------

@@ -14,7 +14,7 @@ forces and reactions converge with few modes. The self weight's deflection is st
 starts at rest under it). Velocities and accelerations are those of the modes kept.
 
 Nothing is built per DOF and step: the modal loads and the static correction come from the loads'
-element vectors in blocks (:meth:`railbridge.bridge.moving_loads.ElementLoads.products`), and every
+element vectors in blocks (:meth:`railbridge.loads.moving_loads.ElementLoads.products`), and every
 result is a linear reading of (q, q', q'', f) (:meth:`ModalResponse.read`). What depends only on
 the beam and the cutoff (the modes, R, the self weight's deflection) is computed once per beam
 (:func:`modal_basis`).
@@ -45,6 +45,7 @@ from exudyn.itemInterface import NodeGenericODE2, ObjectGenericODE2
 
 from ..arguments import choice, number
 from ..errors import ParameterError
+from ..loads.moving_loads import ElementLoads, LoadScheme, MovingLoads
 from ..signals import recursive_filter_rows
 from ..simulation import (
     add_node_sensor,
@@ -57,7 +58,6 @@ from ..simulation import (
 from .beam import BeamModel
 from .damping import RayleighDamping
 from .modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS, BeamModes, beam_modes_below
-from .moving_loads import ElementLoads, LoadScheme, MovingLoads
 from .passage import check_load_grid, solver_metadata
 from .sections import Readings
 
@@ -404,7 +404,7 @@ def solve_modal_passage(
     moving : MovingLoads or ElementLoads
         The loads; ``moving.time`` must be a uniform grid of step ``time_step``. Or the loads
         already as element loads on the steps 0, h, 2 h, ... (with ``scheme`` theirs), as
-        :func:`railbridge.bridge.moving_loads.constant_force_pairs` builds them.
+        :func:`railbridge.loads.moving_loads.constant_force_pairs` builds them.
     time_step : float
         Integration step [s].
     scheme : {"consistent", "node"}

@@ -13,7 +13,8 @@ from pathlib import Path
 
 from ..arguments import choice as check_choice
 from ..errors import ParameterError
-from ..parameters import Meta, Parameters, build_document, choice, quantity, read_toml
+from ..parameters.catalogue import read_toml
+from ..parameters.schema import Meta, Parameters, build_document, choice_field, quantity_field
 
 __all__ = [
     "DOF_NAMES",
@@ -42,8 +43,8 @@ class Material(Parameters):
         Poisson's ratio nu [-]; the shear modulus is E / (2 (1 + nu)).
     """
 
-    elastic_modulus: float = quantity("N/m^2", bounds=(1e6, 1e13), usual=(5e9, 2.5e11))
-    poisson_ratio: float = quantity("-", "fraction", bounds=(0.0, 0.5), usual=(0.1, 0.35))
+    elastic_modulus: float = quantity_field("N/m^2", bounds=(1e6, 1e13), usual=(5e9, 2.5e11))
+    poisson_ratio: float = quantity_field("-", "fraction", bounds=(0.0, 0.5), usual=(0.1, 0.35))
 
     @property
     def shear_modulus(self) -> float:
@@ -76,13 +77,15 @@ class BridgeSection(Parameters):
         Not used by the Euler-Bernoulli beam by default: see :class:`railbridge.bridge.BeamModel`.
     """
 
-    area: float = quantity("m^2", bounds=(1e-4, 1e3), usual=(0.01, 100.0))
-    vertical_bending_inertia: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
-    lateral_bending_inertia: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
-    torsion_constant: float = quantity("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
-    mass_per_length: float = quantity("kg/m", bounds=(1.0, 1e7), usual=(100.0, 1e6))
-    torsional_mass_inertia: float = quantity("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
-    bending_mass_inertia: float = quantity("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
+    area: float = quantity_field("m^2", bounds=(1e-4, 1e3), usual=(0.01, 100.0))
+    vertical_bending_inertia: float = quantity_field("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    lateral_bending_inertia: float = quantity_field("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    torsion_constant: float = quantity_field("m^4", bounds=(1e-8, 1e5), usual=(1e-4, 1e4))
+    mass_per_length: float = quantity_field("kg/m", bounds=(1.0, 1e7), usual=(100.0, 1e6))
+    torsional_mass_inertia: float = quantity_field(
+        "kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8)
+    )
+    bending_mass_inertia: float = quantity_field("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
 
     @property
     def density(self) -> float:
@@ -117,10 +120,12 @@ class BridgeGeometry(Parameters):
         sum must be ``span_length``. None (the default): one span.
     """
 
-    span_length: float = quantity("m", bounds=(1.0, 2000.0), usual=(5.0, 300.0))
-    number_of_elements: int = quantity("-", bounds=(1, 20000), usual=(4, 2000))
-    track_eccentricity: float = quantity("m", "any", bounds=(-50.0, 50.0), usual=(-10.0, 10.0))
-    spans: tuple[float, ...] | None = quantity(
+    span_length: float = quantity_field("m", bounds=(1.0, 2000.0), usual=(5.0, 300.0))
+    number_of_elements: int = quantity_field("-", bounds=(1, 20000), usual=(4, 2000))
+    track_eccentricity: float = quantity_field(
+        "m", "any", bounds=(-50.0, 50.0), usual=(-10.0, 10.0)
+    )
+    spans: tuple[float, ...] | None = quantity_field(
         "m", default=None, bounds=(1.0, 2000.0), usual=(5.0, 300.0)
     )
 
@@ -269,10 +274,10 @@ class BridgeDamping(Parameters):
         Which of the two the Rayleigh coefficients are fitted to.
     """
 
-    damping_ratio: float = quantity("-", "fraction", usual=(0.002, 0.1))
-    frequencies: tuple[float, ...] = quantity("Hz", bounds=(1e-3, 1e4), usual=(0.1, 1000.0))
-    modes: tuple[int, ...] = quantity("-", default=(1, 5), bounds=(1, 1000))
-    reference: str = choice(("frequencies", "modes"), default="frequencies")
+    damping_ratio: float = quantity_field("-", "fraction", usual=(0.002, 0.1))
+    frequencies: tuple[float, ...] = quantity_field("Hz", bounds=(1e-3, 1e4), usual=(0.1, 1000.0))
+    modes: tuple[int, ...] = quantity_field("-", default=(1, 5), bounds=(1, 1000))
+    reference: str = choice_field(("frequencies", "modes"), default="frequencies")
 
     def _check(self) -> None:
         if len(self.frequencies) != 2 or self.frequencies[0] == self.frequencies[1]:

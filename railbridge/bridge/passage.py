@@ -25,6 +25,7 @@ import scipy.sparse.linalg
 
 from ..arguments import choice, finite_array, integer, number
 from ..errors import ParameterError
+from ..loads.moving_loads import LOAD_SCHEMES, ElementLoads, LoadScheme, MovingLoads
 from ..simulation import (
     NEWMARK_BETA,
     NEWMARK_GAMMA,
@@ -38,7 +39,6 @@ from ..simulation import (
 from .beam import BeamModel
 from .damping import RayleighDamping
 from .exudyn_model import build_free_bridge
-from .moving_loads import LOAD_SCHEMES, ElementLoads, LoadScheme, MovingLoads
 from .sections import Readings, read
 
 __all__ = [
@@ -387,7 +387,7 @@ def solve_passage(
         The assembled beam.
     loads : numpy.ndarray or MovingLoads
         Either the nodal loads, (n_t, n_dofs) [N, N m], row i at ``start_time + i time_step``
-        (see :func:`railbridge.bridge.moving_loads.nodal_loads`), or the moving loads
+        (see :func:`railbridge.loads.moving_loads.nodal_loads`), or the moving loads
         themselves, whose ``time`` must be a uniform grid of step ``time_step`` (it then gives
         the start time and ``start_time`` is ignored). n_t - 1 steps are made.
     time_step : float

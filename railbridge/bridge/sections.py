@@ -52,11 +52,11 @@ import numpy as np
 
 from ..arguments import choice
 from ..errors import ParameterError
+from ..loads.moving_loads import LOAD_SCHEMES, ElementLoads, LoadScheme, MovingLoads
 from ..quantities import Quantity
 from ..signals import low_pass
 from ..simulation import NewmarkRates
 from .beam import DOFS_PER_NODE, BeamModel, hermite_shapes
-from .moving_loads import LOAD_SCHEMES, ElementLoads, LoadScheme, MovingLoads
 from .parameters import DOF_NAMES
 
 __all__ = [

@@ -23,17 +23,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..arguments import integer, number
-from ..axle_trains import AxleTrain
 from ..closed_form import bending_frequency
-from ..codes import en1990_acceleration_frequency
+from ..codes.en1990 import en1990_acceleration_frequency
 from ..errors import ParameterError
+from ..loads.axle_trains import AxleTrain
 from .modal_passage import newmark_recurrence
 
 __all__ = [
     "SimpleSpan",
     "SpanResponse",
-    "der_acceleration",
-    "lir_acceleration",
     "point_load_deflection",
     "simple_span_passage",
 ]
@@ -264,88 +262,3 @@ def simple_span_passage(
         modes=count,
         static_correction=correction,
     )
-
-
-def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
-    """The DER estimate (decomposition of the excitation at resonance; ERRI D214, EN 1991-2
-    Annex E) of the peak mid-span acceleration of a simply supported span's first mode [m/s^2]:
-
-        a = 4 / (pi m) A(L / lambda) G(lambda),  lambda = V / n_0,
-        A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
-        G = max_k (1 - exp(-2 pi zeta x_k / lambda)) / (zeta x_k)
-                  sqrt((sum_(i<=k) P_i cos(2 pi x_i / lambda))^2 + (sum_(i<=k) P_i sin(...))^2),
-
-    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0), as in
-    shared/CODES.md. A screening estimate beside the time integration: against the first mode's
-    time integration at the resonant speeds of HSLM-A it was -2.5 to +4.7 % (mostly high) on
-    two spans, and zero where the span cancels the excitation (A = 0 at L / lambda = 1.5:
-    the integration then gives a small peak from the train's entry and exit; tests/test_hslm.py).
-
-    Parameters
-    ----------
-    span : SimpleSpan
-    train : AxleTrain
-    speed : float
-        [m/s].
-    """
-    speed = number("speed", speed, "m/s", "positive")
-    wavelength = speed / span.first_frequency
-    aggressiveness = _aggressiveness(span.span_length / wavelength)
-    x, loads, zeta = train.positions, train.loads, span.damping_ratio
-    angle = 2 * np.pi * x / wavelength
-    cosine, sine = np.cumsum(loads * np.cos(angle)), np.cumsum(loads * np.sin(angle))
-    safe = np.where(x > 0, x, 1.0)
-    decay = np.where(
-        x > 0,
-        (1 - np.exp(-2 * np.pi * zeta * safe / wavelength)) / (zeta * safe),
-        2 * np.pi / wavelength,
-    )
-    spectrum = float(np.max(decay * np.hypot(cosine, sine)))
-    return 4.0 / (math.pi * span.mass_per_length) * aggressiveness * spectrum
-
-
-def lir_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
-    """The LIR estimate (residual influence line, "ligne d'influence résiduelle"; ERRI D214,
-    EN 1991-2 Annex E) of the peak mid-span acceleration of a simply supported span's first
-    mode [m/s^2]: the free vibrations each axle leaves behind once it has crossed, superposed
-    with their phases and their decay:
-
-        a = 8 / (m lambda) A(L / lambda) G(lambda),  lambda = V / n_0,
-        A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
-        G = max_k |sum_(i<=k) P_i exp(2 pi j x_i / lambda) exp(-2 pi zeta (x_k - x_i) / lambda)|.
-
-    Derived here (not copied): one force P crossing the span at V drives the first mode,
-    q'' + w^2 q = (2 P / (m L)) sin(pi V t / L) for 0 <= t <= L / V, and leaves it (undamped
-    during the crossing) vibrating with the mid-span acceleration amplitude
-    (4 P / (m L)) K |cos(w L / 2 V)| / |1 - K^2|, K = V / (2 L n_0) = lambda / (2 L), which is
-    8 P A / (m lambda); the axles that have left (x_i, from the first) then add as phasors, each
-    damped over the time (x_k - x_i) / V since it left. Axles still on the span are left out
-    (their forced part): a screening estimate, like DER, whose G weights the axles as at
-    resonance instead; compared with the first mode's time integration in tests/test_hslm.py.
-
-    Parameters
-    ----------
-    span : SimpleSpan
-    train : AxleTrain
-    speed : float
-        [m/s].
-    """
-    speed = number("speed", speed, "m/s", "positive")
-    wavelength = speed / span.first_frequency
-    aggressiveness = _aggressiveness(span.span_length / wavelength)
-    x, loads, zeta = train.positions, train.loads, span.damping_ratio
-    phasors = loads * np.exp((2j * np.pi + 2 * np.pi * zeta) * x / wavelength)
-    # the decay to axle k, e^(-2 pi zeta x_k / lambda), factored out of the running sum (its
-    # exponent at most 2 pi zeta x / lambda: a few hundred at the extremes, within range)
-    spectrum = float(
-        np.max(np.abs(np.cumsum(phasors)) * np.exp(-2 * np.pi * zeta * x / wavelength))
-    )
-    return 8.0 / (span.mass_per_length * wavelength) * aggressiveness * spectrum
-
-
-def _aggressiveness(ratio: float) -> float:
-    """A(L / lambda) = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)| (pi / 4 at L / lambda = 1/2,
-    its limit)."""
-    if abs(2 * ratio - 1) < 1e-9:
-        return math.pi / 4
-    return abs(math.cos(math.pi * ratio) / ((2 * ratio) ** 2 - 1))

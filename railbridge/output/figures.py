@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator, NullLocator
 
 from ..io import atomic_path
-from ..loads import CONDENSED_LOADS
+from ..loads.condensation import CONDENSED_LOADS
 from ..quantities import display_scale
 from ..results import extreme_index
 
@@ -446,7 +446,7 @@ def write_mode_figures(
 def plot_track_sample(sample: Any, spectrum: Any, path: str | Path) -> Path:
     """A random track's four components along the track, and each one's Welch estimate of its
     PSD against the spectrum's over the band (log-log)."""
-    from ..track_spectra import COMPONENTS, estimated_psd
+    from ..track.spectra import COMPONENTS, estimated_psd
 
     figure = Figure(figsize=(10.0, 8.0))
     axes = figure.subplots(len(COMPONENTS), 2, gridspec_kw={"width_ratios": [2, 1]})

@@ -23,9 +23,9 @@ import warnings
 from pathlib import Path
 from typing import Any
 
-from ..codes import code_coefficients
+from ..codes.impact import code_coefficients
 from ..io import atomic_folder, write_json, write_text
-from ..parameters import published_part
+from ..parameters.catalogue import published_part
 from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
 
@@ -535,7 +535,7 @@ def _hslm_lines(hslm: dict[str, Any] | None) -> list[str]:
 
 def check_report(summary: dict[str, Any]) -> str:
     """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
-    (:meth:`railbridge.en1991.BridgeCheck.summary`): formatting only."""
+    (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
     acceleration = summary["deck_acceleration"]
     deflection = summary["midspan_deflection"]
     verdict = "passes" if acceleration["passes"] else "**fails**"

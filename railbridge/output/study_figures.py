@@ -156,7 +156,7 @@ def plot_bridge_check(check: Any, path: str | Path) -> Path:
     Parameters
     ----------
     check : BridgeCheck
-        From :func:`railbridge.en1991.check_bridge`.
+        From :func:`railbridge.codes.dynamic_check.check_bridge`.
     path : str or Path
         PNG file.
     """

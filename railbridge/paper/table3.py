@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ParameterError
-from ..parameters import load_published
+from ..parameters.catalogue import load_published
 
 __all__ = ["TABLE3", "compare_table3", "format_table3", "published_reference"]
 

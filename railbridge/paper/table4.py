@@ -19,12 +19,12 @@ from typing import Any
 
 from ..analysis import run_scenario
 from ..arguments import integer
-from ..assessment import quasi_static_for
-from ..irregularities import shift_phases
-from ..parameters import load_published
+from ..assessment.assess import quasi_static_for
+from ..parameters.catalogue import load_published
 from ..quantities import TABLE4, display_scale
 from ..results import compare_with_published, signed_extreme
 from ..scenario import Scenario, load_scenario
+from ..track.irregularities import shift_phases
 
 __all__ = ["PAPER_CASES", "format_table4", "reproduce_table4"]
 

@@ -1,6 +1,6 @@
 """Parameter files: the schema of their tables and the catalogue that finds and reads them.
 
-- :mod:`railbridge.parameters.schema`: :func:`quantity` and :func:`choice` fields,
+- :mod:`railbridge.parameters.schema`: :func:`quantity_field` and :func:`choice_field` fields,
   :class:`Parameters` (self-checking value objects), :class:`Meta`, the table builders;
 - :mod:`railbridge.parameters.catalogue`: the bundled models, name and reference resolution,
   reading TOML, the published data sets.
@@ -8,7 +8,7 @@
 The parameter classes of each model live with the model: the bridge's in
 :mod:`railbridge.bridge.parameters`, a vehicle type's beside it in :mod:`railbridge.vehicles`, the
 train's in :mod:`railbridge.vehicles.train`, the irregularities' in
-:mod:`railbridge.irregularities`, the scenario's in :mod:`railbridge.scenario`.
+:mod:`railbridge.track.irregularities`, the scenario's in :mod:`railbridge.scenario`.
 """
 
 from __future__ import annotations
@@ -22,7 +22,15 @@ from .catalogue import (
     resolve,
     resolve_reference,
 )
-from .schema import Meta, Parameters, build_document, build_table, choice, coerce, quantity
+from .schema import (
+    Meta,
+    Parameters,
+    build_document,
+    build_table,
+    choice_field,
+    coerce,
+    quantity_field,
+)
 
 __all__ = [
     "Meta",
@@ -30,12 +38,12 @@ __all__ = [
     "build_document",
     "build_table",
     "catalogue",
-    "choice",
+    "choice_field",
     "coerce",
     "load_published",
     "models_directory",
     "published_part",
-    "quantity",
+    "quantity_field",
     "read_toml",
     "resolve",
     "resolve_reference",

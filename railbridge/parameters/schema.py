@@ -2,11 +2,11 @@
 
 A vehicle, a bridge, a train, an irregularity set and a scenario are TOML files, each table of
 which maps onto a frozen dataclass whose fields declare their unit and range with
-:func:`quantity` or their allowed values with :func:`choice`. :class:`Parameters` checks them on
-creation; :func:`build_table` and :func:`build_document` build the dataclasses from a file's
+:func:`quantity_field` or their allowed values with :func:`choice_field`. :class:`Parameters` checks
+them on creation; :func:`build_table` and :func:`build_document` build the dataclasses from a file's
 tables, so that an unknown key (with a close-match suggestion), a missing key, a wrong type and a
-value out of range raise :class:`~railbridge.errors.ParameterError` naming the file, the table,
-the key, the value and the unit.
+value out of range raise :class:`~railbridge.errors.ParameterError` naming the file, the table, the
+key, the value and the unit.
 
 Units are SI throughout.
 """
@@ -31,9 +31,9 @@ __all__ = [
     "Parameters",
     "build_document",
     "build_table",
-    "choice",
+    "choice_field",
     "coerce",
-    "quantity",
+    "quantity_field",
 ]
 
 P = TypeVar("P")
@@ -43,7 +43,7 @@ Bounds = tuple[float, float]
 """(lower, upper) limits of a quantity, in its unit."""
 
 
-def quantity(
+def quantity_field(
     unit: str,
     check: Check = "positive",
     default: Any = dataclasses.MISSING,
@@ -83,7 +83,7 @@ def _limits_text(limits: Bounds, unit: str) -> str:
     return f"between {low:g} and {high:g} [{unit}]"
 
 
-def choice(allowed: Iterable[Any], default: Any = dataclasses.MISSING) -> Any:
+def choice_field(allowed: Iterable[Any], default: Any = dataclasses.MISSING) -> Any:
     """A dataclass field holding one of a few allowed values (names, integers).
 
     Parameters
@@ -97,8 +97,8 @@ def choice(allowed: Iterable[Any], default: Any = dataclasses.MISSING) -> Any:
 
 
 class Parameters:
-    """Mixin for parameter value objects: checks every :func:`quantity` and :func:`choice` field
-    on creation.
+    """Mixin for parameter value objects: checks every :func:`quantity_field` and
+    :func:`choice_field` field on creation.
 
     A failed check raises ``ParameterError: Class.field must be > 0 [unit], got value`` or
     ``Class.field must be one of 'a', 'b', got 'c'``. Subclasses add cross-field checks in

@@ -18,9 +18,9 @@ from typing import Any
 import numpy as np
 
 from ..analysis import deck_modes
+from ..assessment.resonance import PASSAGE_HARMONICS
 from ..errors import ParameterError
 from ..io import write_json
-from ..resonance import PASSAGE_HARMONICS
 from ..scenario import load_scenario
 from ..vehicles.modes import vehicle_modes
 from .progress import Progress

@@ -43,10 +43,11 @@ import numpy as np
 
 from ..arguments import choice, integer, suggest
 from ..errors import ParameterError
-from ..irregularities import shift_phases
-from ..parameters import Meta, build_table, coerce, read_toml, resolve, resolve_reference
+from ..parameters.catalogue import read_toml, resolve, resolve_reference
+from ..parameters.schema import Meta, build_table, coerce
 from ..quantities import ALL_HISTORIES, TABLE4
 from ..scenario import Scenario, load_scenario
+from ..track.irregularities import shift_phases
 
 __all__ = [
     "ALL",
@@ -283,7 +284,7 @@ def _get(obj: Any, steps: tuple[Step, ...], path: str, where: str) -> list[Any]:
 
 PHASE_SHIFT_PATH = "irregularities.phase_shift"
 """A parameter that is no field: every undulation's phase advanced together by its value [rad]
-(:func:`railbridge.irregularities.shift_phases`), the relative phases kept. The paper gives no
+(:func:`railbridge.track.irregularities.shift_phases`), the relative phases kept. The paper gives no
 phase; sweeping this one gives the envelope over it. It reads 0 (a shift from the scenario's
 own phases)."""
 

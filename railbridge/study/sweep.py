@@ -28,11 +28,11 @@ from typing import Any
 
 import numpy as np
 
+from ..assessment.resonance import interaction_frequencies
 from ..budget import check_budget
 from ..errors import ParameterError, RailbridgeWarning
 from ..io import atomic_path, write_json, write_text
 from ..quantities import TABLE4, units_of
-from ..resonance import interaction_frequencies
 from ..scenario import Scenario
 from ..version import __version__
 from .executors import open_pool

@@ -32,10 +32,12 @@ import numpy as np
 
 from ..analysis import deck_modes
 from ..arguments import suggest
+from ..assessment.resonance import passage_resonance
 from ..errors import ParameterError, RailbridgeError, SimulationError
 from ..io import write_json, write_text
-from ..parameters import Meta, catalogue, resolve_reference
-from ..resonance import passage_resonance
+from ..parameters import catalogue
+from ..parameters.catalogue import resolve_reference
+from ..parameters.schema import Meta
 from ..scenario import Scenario, load_scenario
 from .executors import open_pool
 from .progress import Progress, progress_sink

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from ..errors import ParameterError
-from ..parameters import Meta, Parameters, quantity
+from ..parameters.schema import Meta, Parameters, quantity_field
 from .base import BodySpec, SuspensionSpec, VehicleType, WheelSpec
 
 __all__ = ["BodyInertia", "Car15", "Car15Parameters", "CarGeometry", "Suspension"]
@@ -40,10 +40,10 @@ class BodyInertia(Parameters):
         Moment of inertia about the vertical axis z [kg m^2].
     """
 
-    mass: float = quantity("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
-    roll_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
-    pitch_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
-    yaw_inertia: float = quantity("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
+    mass: float = quantity_field("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
+    roll_inertia: float = quantity_field("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
+    pitch_inertia: float = quantity_field("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
+    yaw_inertia: float = quantity_field("kg m^2", bounds=(1e-6, 1e9), usual=(1.0, 1e7))
 
 
 @dataclass(frozen=True, slots=True)
@@ -62,12 +62,14 @@ class Suspension(Parameters):
         Lateral viscous damping [N s/m].
     """
 
-    vertical_stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
-    lateral_stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
-    vertical_damping: float = quantity(
+    vertical_stiffness: float = quantity_field("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    lateral_stiffness: float = quantity_field("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    vertical_damping: float = quantity_field(
         "N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7)
     )
-    lateral_damping: float = quantity("N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7))
+    lateral_damping: float = quantity_field(
+        "N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7)
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,14 +96,18 @@ class CarGeometry(Parameters):
         Lateral half-spacing of the secondary springs, l_v [m].
     """
 
-    car_length: float = quantity("m", bounds=(0.5, 100.0), usual=(5.0, 40.0))
-    bogie_spacing: float = quantity("m", bounds=(0.1, 100.0), usual=(1.0, 30.0))
-    wheelbase: float = quantity("m", bounds=(0.1, 20.0), usual=(1.0, 5.0))
-    carbody_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
-    secondary_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
-    bogie_height: float = quantity("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
-    primary_half_spacing: float = quantity("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
-    secondary_half_spacing: float = quantity("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
+    car_length: float = quantity_field("m", bounds=(0.5, 100.0), usual=(5.0, 40.0))
+    bogie_spacing: float = quantity_field("m", bounds=(0.1, 100.0), usual=(1.0, 30.0))
+    wheelbase: float = quantity_field("m", bounds=(0.1, 20.0), usual=(1.0, 5.0))
+    carbody_height: float = quantity_field(
+        "m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0)
+    )
+    secondary_height: float = quantity_field(
+        "m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0)
+    )
+    bogie_height: float = quantity_field("m", "non_negative", bounds=(0.0, 10.0), usual=(0.0, 4.0))
+    primary_half_spacing: float = quantity_field("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
+    secondary_half_spacing: float = quantity_field("m", bounds=(0.01, 10.0), usual=(0.3, 2.0))
 
     def _check(self) -> None:
         if self.bogie_spacing >= self.car_length:

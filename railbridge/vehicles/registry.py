@@ -24,7 +24,8 @@ from typing import Any
 
 from ..arguments import suggest
 from ..errors import ParameterError
-from ..parameters import build_document, read_toml, resolve
+from ..parameters.catalogue import read_toml, resolve
+from ..parameters.schema import build_document
 from .base import VehicleType
 from .car15 import Car15
 from .sprung_mass import SprungMass

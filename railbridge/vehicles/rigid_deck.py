@@ -44,7 +44,7 @@ import numpy as np
 from ..arguments import integer, number, suggest
 from ..constants import STANDARD_GRAVITY
 from ..errors import ParameterError
-from ..loads import CONDENSED_LOADS, condense
+from ..loads.condensation import CONDENSED_LOADS, condense
 from ..simulation import (
     HarmonicTerm,
     add_node_sensor,
@@ -139,7 +139,7 @@ class VehicleRun:
     ) -> np.ndarray:
         """The five condensed loads (n_times, 5) at the centre of gravity (or another point).
 
-        See :func:`railbridge.loads.condense` for the sign convention.
+        See :func:`railbridge.loads.condensation.condense` for the sign convention.
         """
         point = self.vehicle.centre_of_gravity if reference_point is None else reference_point
         return condense(
@@ -610,7 +610,7 @@ def run_on_rigid_deck(
     vehicle : VehicleType
         Any vehicle type.
     irregularities : IrregularitySet
-        Rail undulations and wheel notches (:mod:`railbridge.irregularities`).
+        Rail undulations and wheel notches (:mod:`railbridge.track.irregularities`).
     speed : float
         Constant speed [m/s].
     start : float

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from ..arguments import number
 from ..errors import RailbridgeWarning
-from ..parameters import Parameters, choice, quantity
+from ..parameters.schema import Parameters, choice_field, quantity_field
 
 __all__ = [
     "INITIAL_STATES",
@@ -172,16 +172,18 @@ class RunOptions(Parameters):
         (tests/test_fast_car_run.py).
     """
 
-    sampling: str = choice(SAMPLINGS, default="wheel")
+    sampling: str = choice_field(SAMPLINGS, default="wheel")
     gravity_stiffness: bool = False
-    initial_state: str = choice(INITIAL_STATES, default="steady")
-    run_in: float = quantity(
+    initial_state: str = choice_field(INITIAL_STATES, default="steady")
+    run_in: float = quantity_field(
         "m", "non_negative", default=0.0, bounds=(0.0, 1e5), usual=(0.0, 5000.0)
     )
-    time_step: float | None = quantity("s", default=None, bounds=(1e-7, 0.1), usual=(1e-6, 0.01))
-    highest_frequency: float | None = quantity(
+    time_step: float | None = quantity_field(
+        "s", default=None, bounds=(1e-7, 0.1), usual=(1e-6, 0.01)
+    )
+    highest_frequency: float | None = quantity_field(
         "Hz", default=None, bounds=(1e-3, 1e5), usual=(1.0, 1000.0)
     )
-    stepping: str = choice(STEPPINGS, default="variable")
-    rail_input: str = choice(RAIL_INPUTS, default="symbolic")
-    wheels: str = choice(WHEEL_MODELS, default="prescribed")
+    stepping: str = choice_field(STEPPINGS, default="variable")
+    rail_input: str = choice_field(RAIL_INPUTS, default="symbolic")
+    wheels: str = choice_field(WHEEL_MODELS, default="prescribed")

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import ClassVar
 
-from ..parameters import Meta, Parameters, quantity
+from ..parameters.schema import Meta, Parameters, quantity_field
 from .base import BodySpec, SuspensionSpec, VehicleType, WheelSpec
 
 __all__ = ["SprungMass", "SprungMassBody", "SprungMassParameters", "SprungMassSuspension"]
@@ -29,9 +29,9 @@ class SprungMassBody(Parameters):
         Spacing of consecutive sprung masses in a train [m].
     """
 
-    mass: float = quantity("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
-    height: float = quantity("m", bounds=(1e-3, 10.0), usual=(0.1, 5.0))
-    length: float = quantity("m", bounds=(0.1, 100.0), usual=(1.0, 40.0))
+    mass: float = quantity_field("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
+    height: float = quantity_field("m", bounds=(1e-3, 10.0), usual=(0.1, 5.0))
+    length: float = quantity_field("m", bounds=(0.1, 100.0), usual=(1.0, 40.0))
 
 
 @dataclass(frozen=True, slots=True)
@@ -46,8 +46,8 @@ class SprungMassSuspension(Parameters):
         Vertical viscous damping [N s/m].
     """
 
-    stiffness: float = quantity("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
-    damping: float = quantity("N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7))
+    stiffness: float = quantity_field("N/m", bounds=(1.0, 1e12), usual=(1e4, 1e10))
+    damping: float = quantity_field("N s/m", "non_negative", bounds=(0.0, 1e10), usual=(0.0, 1e7))
 
 
 @dataclass(frozen=True, slots=True)

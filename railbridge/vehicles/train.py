@@ -12,15 +12,8 @@ from pathlib import Path
 
 from ..arguments import suggest
 from ..errors import ParameterError
-from ..parameters import (
-    Meta,
-    Parameters,
-    build_table,
-    quantity,
-    read_toml,
-    resolve,
-    resolve_reference,
-)
+from ..parameters.catalogue import read_toml, resolve, resolve_reference
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field
 from .base import VehicleType
 from .registry import load_vehicle
 
@@ -48,9 +41,9 @@ class TrainComposition(Parameters):
     """
 
     vehicle: str
-    number_of_units: int = quantity("-", bounds=(1, 100), usual=(1, 20))
-    cars_per_unit: int = quantity("-", bounds=(1, 100), usual=(1, 30))
-    gap_between_units: float = quantity(
+    number_of_units: int = quantity_field("-", bounds=(1, 100), usual=(1, 20))
+    cars_per_unit: int = quantity_field("-", bounds=(1, 100), usual=(1, 30))
+    gap_between_units: float = quantity_field(
         "m", "non_negative", default=0.0, bounds=(0.0, 1000.0), usual=(0.0, 50.0)
     )
 

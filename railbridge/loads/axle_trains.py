@@ -33,9 +33,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .arguments import integer, number
-from .errors import ParameterError
-from .parameters import Meta, Parameters, build_table, quantity, read_toml, resolve
+from ..arguments import integer, number
+from ..errors import ParameterError
+from ..parameters.catalogue import read_toml, resolve
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field
 
 __all__ = [
     "HSLM_A",
@@ -262,14 +263,14 @@ class AxleGroup(Parameters):
         From the (last repeated) group's last axle to the next group's first [m].
     """
 
-    axles: tuple[float, ...] = quantity("m", "non_negative", bounds=(0.0, 1000.0))
-    load: float | None = quantity("N", default=None, bounds=(1e3, 1e6), usual=(5e4, 3.5e5))
-    loads: tuple[float, ...] | None = quantity(
+    axles: tuple[float, ...] = quantity_field("m", "non_negative", bounds=(0.0, 1000.0))
+    load: float | None = quantity_field("N", default=None, bounds=(1e3, 1e6), usual=(5e4, 3.5e5))
+    loads: tuple[float, ...] | None = quantity_field(
         "N", default=None, bounds=(1e3, 1e6), usual=(5e4, 3.5e5)
     )
-    count: int = quantity("-", default=1, bounds=(1, 200))
-    pitch: float = quantity("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
-    gap: float = quantity("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
+    count: int = quantity_field("-", default=1, bounds=(1, 200))
+    pitch: float = quantity_field("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
+    gap: float = quantity_field("m", "non_negative", default=0.0, bounds=(0.0, 1000.0))
 
     def _check(self) -> None:
         if (

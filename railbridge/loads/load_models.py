@@ -3,8 +3,8 @@
 Two models, side by side (a scenario's ``[passage] load_model``):
 
 - ``"condensed"`` (the paper's): each car's wheel forces condensed into the five loads of
-  :func:`railbridge.loads.condense` at its centre of gravity, at the track's eccentricity plus the
-  centre of gravity's lateral offset;
+  :func:`railbridge.loads.condensation.condense` at its centre of gravity, at the track's
+  eccentricity plus the centre of gravity's lateral offset;
 - ``"wheels"``: each wheel's vertical and lateral force at its own position and rail.
 
 Both serve both analyses: :func:`passage_loads` moves the cars' forces from their rigid-deck runs
@@ -23,12 +23,12 @@ from typing import Any, Literal
 
 import numpy as np
 
-from .arguments import choice, number
-from .bridge.moving_loads import MovingLoads
-from .loads import CONDENSED_LOADS, condense
-from .vehicles.assembly import static_wheel_loads
-from .vehicles.base import VehicleType
-from .vehicles.train import Train
+from ..arguments import choice, number
+from ..vehicles.assembly import static_wheel_loads
+from ..vehicles.base import VehicleType
+from ..vehicles.train import Train
+from .condensation import CONDENSED_LOADS, condense
+from .moving_loads import MovingLoads
 
 __all__ = [
     "ENTRY_MARGIN",
@@ -127,8 +127,8 @@ def car_loads(
     -------
     numpy.ndarray
         (..., n_points, 5) the loads on the track in the order of
-        :data:`railbridge.loads.CONDENSED_LOADS` (condensed: one point; wheels: the bounce and
-        sway forces of each wheel, minus the rail's forces on it).
+        :data:`railbridge.loads.condensation.CONDENSED_LOADS` (condensed: one point; wheels: the
+        bounce and sway forces of each wheel, minus the rail's forces on it).
     """
     choice("load_model", load_model, LOAD_MODELS)
     vertical = np.asarray(vertical, dtype=float)

@@ -1,21 +1,10 @@
-"""Design-code rules for railway bridges: impact coefficients, dynamic factors and limits.
+"""EN 1991-2:2003, section 6.4 and Annex C: the dynamic factors of railway bridges.
 
-Pure functions (no Exudyn), SI units inside. Each function names, in its docstring, the clause it
-implements and the range where it holds; an argument outside that range raises
-:class:`~railbridge.errors.ParameterError` naming the argument, its value and its unit. The formulas
-are those of ``shared/CODES.md`` (the project's record of the codes' texts); where that record says
-a clause could not be opened ("to confirm"), the docstring says so.
-
-Codes
------
-- Former ABNT NBR 7187 (railway bridges): impact coefficient (the paper's Eq. 3) and lateral
-  (nosing) force.
-- AREMA *Manual for Railway Engineering*: chapter 15 (steel) and chapter 8 (concrete) impact.
-  AREMA works in feet: metres are converted once, at the top of each function, with
-  :data:`FOOT`.
-- EN 1991-2:2003, 6.4: dynamic factors Phi_2, Phi_3 (6.4.5.2), the real-train factor of Annex C,
-  the dynamic increment of a dynamic analysis (6.4.6.5), the frequency limits of Fig. 6.10.
-- EN 1990:2002/A1:2005, Annex A2: deck acceleration, deflection and passenger comfort limits.
+Phi_2 and Phi_3 (6.4.5.2) with the determinant length (Table 6.2); the real-train factor of
+Annex C; the dynamic increment of a dynamic analysis (6.4.6.5); the frequency limits of
+Figure 6.10; the damping of Table 6.6 with the additional damping of Figure 6.15; the speed range
+and the HSLM set of 6.4.6. Pure functions, SI units; each docstring names its clause and the range
+where it holds, and an argument outside it raises :class:`~railbridge.errors.ParameterError`.
 """
 
 from __future__ import annotations
@@ -27,21 +16,13 @@ from typing import Literal
 
 import numpy as np
 
-from .arguments import choice, number
-from .errors import ParameterError
+from ..arguments import choice, number
+from ..errors import ParameterError
+from .arema import PERCENT
 
 __all__ = [
-    "FOOT",
-    "IMPACT_CODES",
     "MAINTENANCE_LEVELS",
-    "TRACK_FORMS",
     "RealTrainFactor",
-    "arema_concrete_impact",
-    "arema_steel_impact",
-    "code_coefficients",
-    "en1990_comfort_levels",
-    "en1990_deck_acceleration_limit",
-    "en1990_deflection_limit",
     "BRIDGE_TYPES",
     "en1991_additional_damping",
     "en1991_annex_c_phi2",
@@ -56,35 +37,8 @@ __all__ = [
     "en1991_phi_dynamic",
     "en1991_real_train_phi",
     "en1991_speed_range",
-    "nbr7187_impact_coefficient",
-    "nbr7187_lateral_force",
 ]
 
-FOOT = 0.3048
-"""One international foot [m]; AREMA's lengths are in feet."""
-
-PERCENT = 100.0
-"""Percent per unit [-]."""
-
-# --- former NBR 7187 -------------------------------------------------------------------------
-NBR7187_MINIMUM_IMPACT = 1.2
-"""Lower bound of the NBR 7187 impact coefficient [-]."""
-NBR7187_LATERAL_FRACTION = 0.20
-"""NBR 7187 lateral force as a fraction of the heaviest axle load [-]."""
-
-# --- AREMA -----------------------------------------------------------------------------------
-AREMA_STEEL_BREAK_LENGTH_FEET = 80.0
-"""Chapter 15: span at which the impact formula changes [ft]."""
-AREMA_CONCRETE_SHORT_LIMIT_FEET = 14.0
-"""Chapter 8: spans up to this length take the short-span impact [ft]."""
-AREMA_CONCRETE_LONG_LIMIT_FEET = 127.0
-"""Chapter 8: spans beyond this length take the long-span impact [ft]."""
-AREMA_CONCRETE_SHORT_IMPACT_PERCENT = 60.0
-"""Chapter 8: impact of spans up to 14 ft [%]."""
-AREMA_CONCRETE_LONG_IMPACT_PERCENT = 20.0
-"""Chapter 8: impact of spans beyond 127 ft [%]."""
-
-# --- EN 1991-2 -------------------------------------------------------------------------------
 EN1991_PHI2_BOUNDS = (1.00, 1.67)
 """6.4.5.2(3): bounds of Phi_2 (carefully maintained track) [-]."""
 EN1991_PHI3_BOUNDS = (1.00, 2.00)
@@ -105,136 +59,9 @@ EN1991_FREQUENCY_SPAN_RANGE = (4.0, 100.0)
 EN1991_LOWER_LIMIT_BREAK_SPAN = 20.0
 """Fig. 6.10: span at which the lower limit changes formula [m]."""
 
-# --- EN 1990 Annex A2 ------------------------------------------------------------------------
-EN1990_DECK_ACCELERATION_LIMITS = {"ballasted": 3.5, "direct": 5.0}
-"""A2.4.4.2.1: peak deck vertical acceleration limits by track form [m/s^2]."""
-EN1990_COMFORT_LEVELS = {"very good": 1.0, "good": 1.3, "acceptable": 2.0}
-"""A2.4.4.3: vertical carbody acceleration of each comfort level [m/s^2], best level first."""
-EN1990_DEFLECTION_RATIO = 600.0
-"""A2.4.4.2.3: the maximum vertical deflection is L / 600 [-]."""
-
 Maintenance = Literal["careful", "standard"]
-Track = Literal["ballasted", "direct"]
-
-IMPACT_CODES = ("NBR 7187", "AREMA steel", "AREMA concrete", "EN 1991-2 Phi2", "EN 1991-2 Phi3")
-"""The codes whose coefficient can multiply a quasi-static design's vertical loads (the keys of
-:func:`code_coefficients` for any span)."""
-TRACK_FORMS = ("ballasted", "direct")
-"""Track forms of EN 1990 A2.4.4.2.1."""
 MAINTENANCE_LEVELS = ("careful", "standard")
 """Track maintenance of EN 1991-2 6.4.5.2 and Annex C."""
-
-
-# --------------------------------------------------------------------------------------------
-# Former NBR 7187
-# --------------------------------------------------------------------------------------------
-
-
-def nbr7187_impact_coefficient(span_length: float) -> float:
-    """Impact coefficient of the former NBR 7187 for railway bridges.
-
-    phi = 0.001 (1600 - 60 sqrt(l) + 2.25 l) >= 1.2, l the theoretical span [m]: the paper's
-    Eq. (3), 1.321 at 36 m. The formula has its minimum, exactly 1.2, at sqrt(l) = 60 / (2 x 2.25),
-    l = 177.8 m, and grows again beyond it; the text as recorded gives no upper limit of span.
-    Holds for span_length > 0.
-
-    Parameters
-    ----------
-    span_length : float
-        Theoretical span l [m].
-
-    Returns
-    -------
-    float
-        Impact coefficient phi [-], applied to the vertical train loads.
-    """
-    span = number("span_length", span_length, "m", "positive")
-    value = 0.001 * (1600.0 - 60.0 * math.sqrt(span) + 2.25 * span)
-    return max(value, NBR7187_MINIMUM_IMPACT)
-
-
-def nbr7187_lateral_force(heaviest_axle_load: float) -> float:
-    """Lateral (nosing) force of the former NBR 7187: 20 % of the heaviest axle load.
-
-    Horizontal, normal to the track, at the top of the rail (clause number to confirm: the
-    project's record of the code could not open the clause text). Holds for a load > 0.
-
-    Parameters
-    ----------
-    heaviest_axle_load : float
-        Static load of the heaviest axle [N].
-
-    Returns
-    -------
-    float
-        Lateral force magnitude [N].
-    """
-    load = number("heaviest_axle_load", heaviest_axle_load, "N", "positive")
-    return NBR7187_LATERAL_FRACTION * load
-
-
-# --------------------------------------------------------------------------------------------
-# AREMA
-# --------------------------------------------------------------------------------------------
-
-
-def arema_steel_impact(span_length: float) -> float:
-    """AREMA chapter 15 (steel spans) impact factor, rolling equipment without hammer blow.
-
-    With L in feet: I = 40 - 3 L^2 / 1600 [%] for L < 80 ft, I = 16 + 600 / (L - 30) [%] for
-    L >= 80 ft (the two agree at 80 ft, 28 %); 36 m = 118.11 ft gives 22.81 %, the paper's 1.228.
-    Only the vertical effect: the full rule adds a rocking effect of 100 / S [%] (S the distance
-    between girder centres) and takes 90 % of the sum for ballasted decks. Holds for
-    span_length > 0.
-
-    Parameters
-    ----------
-    span_length : float
-        Span length [m] (converted to feet here).
-
-    Returns
-    -------
-    float
-        The factor 1 + I / 100 on the static live load [-].
-    """
-    span_feet = number("span_length", span_length, "m", "positive") / FOOT
-    if span_feet < AREMA_STEEL_BREAK_LENGTH_FEET:
-        percent = 40.0 - 3.0 * span_feet**2 / 1600.0
-    else:
-        percent = 16.0 + 600.0 / (span_feet - 30.0)
-    return 1.0 + percent / PERCENT
-
-
-def arema_concrete_impact(span_length: float) -> float:
-    """AREMA chapter 8 (concrete structures) impact factor (clause text to confirm).
-
-    With L in feet: I = 225 / sqrt(L) [%] for 14 < L <= 127 ft, 60 % for L <= 14 ft, 20 % for
-    L > 127 ft; 1.207 at 36 m. The project's record marks this rule "to confirm": the clause text
-    could not be opened. Holds for span_length > 0.
-
-    Parameters
-    ----------
-    span_length : float
-        Span length [m] (converted to feet here).
-
-    Returns
-    -------
-    float
-        The factor 1 + I / 100 [-].
-    """
-    span_feet = number("span_length", span_length, "m", "positive") / FOOT
-    if span_feet <= AREMA_CONCRETE_SHORT_LIMIT_FEET:
-        percent = AREMA_CONCRETE_SHORT_IMPACT_PERCENT
-    elif span_feet <= AREMA_CONCRETE_LONG_LIMIT_FEET:
-        percent = 225.0 / math.sqrt(span_feet)
-    else:
-        percent = AREMA_CONCRETE_LONG_IMPACT_PERCENT
-    return 1.0 + percent / PERCENT
-
-
-# --------------------------------------------------------------------------------------------
-# EN 1991-2
-# --------------------------------------------------------------------------------------------
 
 
 def _determinant_length(determinant_length: float) -> float:
@@ -750,134 +577,3 @@ def en1991_hslm_set(
         "(N and d read from the standard's figure for the span)"
         + ("; the spans from 7 m: HSLM-A" if len(models) == 2 else "")
     )
-
-
-# --------------------------------------------------------------------------------------------
-# EN 1990 Annex A2
-# --------------------------------------------------------------------------------------------
-
-
-def en1990_deck_acceleration_limit(track: Track = "ballasted") -> float:
-    """EN 1990 A2.4.4.2.1: peak vertical deck acceleration limit.
-
-    3.5 m/s^2 on a ballasted track, 5.0 m/s^2 on a direct-fastened track, counting frequencies
-    up to max(30 Hz, 1.5 f_1, f_3).
-
-    Parameters
-    ----------
-    track : {"ballasted", "direct"}
-        Track form.
-
-    Returns
-    -------
-    float
-        Limit [m/s^2].
-    """
-    choice("track", track, TRACK_FORMS)
-    return EN1990_DECK_ACCELERATION_LIMITS[track]
-
-
-def en1990_comfort_levels() -> dict[str, float]:
-    """EN 1990 A2.4.4.3: vertical carbody acceleration of each passenger-comfort level.
-
-    1.0 m/s^2 very good, 1.3 m/s^2 good, 2.0 m/s^2 acceptable (the level names as the project's
-    record of the code gives them).
-
-    Returns
-    -------
-    dict of str to float
-        Level name to its acceleration limit [m/s^2], best level first (a new dict).
-    """
-    return dict(EN1990_COMFORT_LEVELS)
-
-
-def en1990_deflection_limit(span_length: float) -> float:
-    """EN 1990 A2.4.4.2.3: maximum total vertical deflection L / 600.
-
-    Under Load Model 71 times Phi (and SW/0 where relevant), measured along any track. Holds for
-    span_length > 0.
-
-    Parameters
-    ----------
-    span_length : float
-        Span L [m].
-
-    Returns
-    -------
-    float
-        Deflection limit [m] (a magnitude).
-    """
-    return number("span_length", span_length, "m", "positive") / EN1990_DEFLECTION_RATIO
-
-
-def code_coefficients(
-    span_length: float,
-    *,
-    speed: float | None = None,
-    first_frequency: float | None = None,
-    maintenance: Maintenance = "careful",
-) -> dict[str, float]:
-    """Every code's dynamic coefficient for a simply supported span, by code name.
-
-    NBR 7187 (former) and the two AREMA factors multiply a real train's static effects; EN 1991-2
-    Phi_2 and Phi_3 multiply Load Model 71's (listed for comparison only); the EN 1991-2 Annex C
-    real-train factor is included when ``speed`` and ``first_frequency`` are given. The span is
-    taken as the determinant length L_Phi.
-
-    Parameters
-    ----------
-    span_length : float
-        Span [m].
-    speed : float, optional
-        Train speed [m/s], for Annex C.
-    first_frequency : float, optional
-        First bending frequency of the deck [Hz], for Annex C.
-    maintenance : {"careful", "standard"}
-        Track maintenance for Annex C.
-
-    Returns
-    -------
-    dict of str to float
-        Code name to coefficient [-].
-    """
-    coefficients = {
-        "NBR 7187": nbr7187_impact_coefficient(span_length),
-        "AREMA steel": arema_steel_impact(span_length),
-        "AREMA concrete": arema_concrete_impact(span_length),
-        "EN 1991-2 Phi2": en1991_phi2(span_length),
-        "EN 1991-2 Phi3": en1991_phi3(span_length),
-    }
-    if (speed is None) != (first_frequency is None):
-        raise ParameterError(
-            "speed and first_frequency must be given together (EN 1991-2 Annex C), got "
-            f"speed={speed!r}, first_frequency={first_frequency!r}"
-        )
-    if speed is not None and first_frequency is not None:
-        coefficients["EN 1991-2 Annex C"] = en1991_real_train_phi(
-            speed, span_length, first_frequency, maintenance
-        ).factor
-    return coefficients
-
-
-EN1990_ACCELERATION_FREQUENCY = 30.0
-"""EN 1990 A2.4.4.2.1(4): deck accelerations are counted up to at least this frequency [Hz]."""
-EN1990_FIRST_MODE_FACTOR = 1.5
-"""... and up to 1.5 times the first vertical bending frequency."""
-
-
-def en1990_acceleration_frequency(vertical_bending_frequencies: np.ndarray) -> float:
-    """EN 1990 A2.4.4.2.1(4): the highest frequency to count in the deck's acceleration,
-    max(30 Hz, 1.5 f_1, f_3), f_i the deck's vertical bending frequencies [Hz].
-
-    Parameters
-    ----------
-    vertical_bending_frequencies : numpy.ndarray
-        The deck's vertical bending frequencies, ascending [Hz] (at least the first).
-    """
-    values = np.asarray(vertical_bending_frequencies, dtype=float)
-    if values.size < 1 or not np.all(values > 0):
-        raise ParameterError(
-            f"vertical_bending_frequencies must be > 0 [Hz], at least one, got {values!r}"
-        )
-    third = float(values[2]) if values.size > 2 else 0.0
-    return max(EN1990_ACCELERATION_FREQUENCY, EN1990_FIRST_MODE_FACTOR * float(values[0]), third)

@@ -11,9 +11,9 @@ from typing import Any
 
 import numpy as np
 
-from .errors import ParameterError
-from .loads import CONDENSED_LOADS
-from .signals import dominant_frequency
+from ..errors import ParameterError
+from ..loads.condensation import CONDENSED_LOADS
+from ..signals import dominant_frequency
 
 __all__ = ["interaction_frequencies", "nearest_mode", "passage_resonance"]
 

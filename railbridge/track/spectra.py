@@ -9,7 +9,7 @@ angular frequency Omega = 2 pi / lambda [rad/m], its variance the integral of S 
 - ``"cross level"`` c: the left rail's height minus the right rail's [m];
 - ``"gauge"`` g: the gauge's deviation from nominal [m], wider positive.
 
-Each rail (the sign conventions of :mod:`railbridge.irregularities`: up and left positive)::
+Each rail (the sign conventions of :mod:`railbridge.track.irregularities`: up and left positive)::
 
     left vertical  = p + c / 2      right vertical = p - c / 2
     left lateral   = a + g / 2      right lateral  = a - g / 2
@@ -54,7 +54,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ParameterError
+from ..errors import ParameterError
 
 __all__ = [
     "COMPONENTS",

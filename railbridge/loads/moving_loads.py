@@ -2,11 +2,11 @@
 
 A :class:`MovingLoads` holds, for each load (a car's condensed loads, or one axle force), its
 position along the span, its lateral eccentricity, its height above the beam axis and the five
-condensed loads of :data:`railbridge.loads.CONDENSED_LOADS` at each time. :func:`nodal_loads`
-turns them into a history of global nodal load vectors on the 6-DOF beam nodes of a
-:class:`railbridge.bridge.beam.BeamModel`, with either the paper's scheme (each load on the node
-nearest to it) or work-equivalent (consistent) loads on the two nodes of the element the load is
-on.
+condensed loads of :data:`railbridge.loads.condensation.CONDENSED_LOADS` at each time.
+:func:`nodal_loads` turns them into a history of global nodal load vectors on the 6-DOF beam nodes
+of a :class:`railbridge.bridge.beam.BeamModel`, with either the paper's scheme (each load on the
+node nearest to it) or work-equivalent (consistent) loads on the two nodes of the element the load
+is on.
 
 Sign convention: global axes, x along the span from node 1, y to the left, z up; loads are those
 exerted **on the track** (a weight gives a negative bounce force). Beam rotations follow
@@ -28,10 +28,10 @@ from typing import Any, Literal
 import numpy as np
 
 from ..arguments import choice, finite_array, number
+from ..bridge.beam import DOFS_PER_NODE, BeamModel, hermite_shapes
+from ..bridge.parameters import DOF_NAMES
 from ..errors import ParameterError
-from ..loads import CONDENSED_LOADS
-from .beam import DOFS_PER_NODE, BeamModel, hermite_shapes
-from .parameters import DOF_NAMES
+from .condensation import CONDENSED_LOADS
 
 __all__ = [
     "LOAD_SCHEMES",
@@ -83,8 +83,9 @@ class MovingLoads:
         (n_loads,) height of each load's point of application above the beam axis [m].
     loads : numpy.ndarray
         (n_t, n_loads, 5) the loads on the track at that point, in the order of
-        :data:`railbridge.loads.CONDENSED_LOADS`: bounce force Fz [N], sway force Fy [N], roll,
-        pitch and yaw moments Mx, My, Mz [N m]; global axes (a weight is a negative Fz).
+        :data:`railbridge.loads.condensation.CONDENSED_LOADS`: bounce force Fz [N], sway force
+        Fy [N], roll, pitch and yaw moments Mx, My, Mz [N m]; global axes (a weight is a negative
+        Fz).
     """
 
     time: np.ndarray

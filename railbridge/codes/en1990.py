@@ -1,28 +1,25 @@
-"""Serviceability checks of a dynamic result against EN 1990 Annex A2 (pure functions).
+"""EN 1990:2002/A1:2005 Annex A2: the serviceability limits and checks of a railway bridge.
 
-Each check takes the maximum of a dynamic analysis and returns a :class:`CheckResult`: the value,
-the limit, whether it passes and the clause. :func:`design_checks` makes every check of a run from
-its typed peaks; a check that cannot apply (no vehicle body has the role ``"carbody"``, so there is
-no passenger to be comfortable) is returned as not applicable, with the reason.
+The limits (deck acceleration A2.4.4.2.1, deflection A2.4.4.2.3, passenger comfort A2.4.4.3, the
+frequency up to which deck accelerations are counted) and the checks that judge a dynamic result
+against them. Each check returns a :class:`CheckResult`: the value, the limit, whether it passes
+and the clause. :func:`design_checks` makes every check of a run from its peaks; a check that
+cannot apply (no vehicle body has the role ``"carbody"``, so there is no passenger to be
+comfortable) is returned as not applicable, with the reason.
 
-The deflection limit L / 600 of EN 1990 A2.4.4.2.3 is stated for Load Model 71 times Phi; applied
-to a real train's dynamic deflection (the deck's own weight taken out) it is an indication, not
-the code's check.
+The deflection limit L / 600 is stated for Load Model 71 times Phi; applied to a real train's
+dynamic deflection (the deck's own weight taken out) it is an indication, not the code's check.
+Pure functions, SI units.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from ..arguments import choice, number
-from ..codes import (
-    Track,
-    en1990_comfort_levels,
-    en1990_deck_acceleration_limit,
-    en1990_deflection_limit,
-)
 from ..errors import ParameterError
 
 __all__ = [
@@ -33,7 +30,98 @@ __all__ = [
     "comfort_level",
     "comfort_not_applicable",
     "design_checks",
+    "TRACK_FORMS",
+    "en1990_comfort_levels",
+    "en1990_deck_acceleration_limit",
+    "en1990_deflection_limit",
 ]
+
+EN1990_DECK_ACCELERATION_LIMITS = {"ballasted": 3.5, "direct": 5.0}
+"""A2.4.4.2.1: peak deck vertical acceleration limits by track form [m/s^2]."""
+EN1990_COMFORT_LEVELS = {"very good": 1.0, "good": 1.3, "acceptable": 2.0}
+"""A2.4.4.3: vertical carbody acceleration of each comfort level [m/s^2], best level first."""
+EN1990_DEFLECTION_RATIO = 600.0
+"""A2.4.4.2.3: the maximum vertical deflection is L / 600 [-]."""
+Track = Literal["ballasted", "direct"]
+TRACK_FORMS = ("ballasted", "direct")
+"""Track forms of EN 1990 A2.4.4.2.1."""
+
+
+def en1990_deck_acceleration_limit(track: Track = "ballasted") -> float:
+    """EN 1990 A2.4.4.2.1: peak vertical deck acceleration limit.
+
+    3.5 m/s^2 on a ballasted track, 5.0 m/s^2 on a direct-fastened track, counting frequencies
+    up to max(30 Hz, 1.5 f_1, f_3).
+
+    Parameters
+    ----------
+    track : {"ballasted", "direct"}
+        Track form.
+
+    Returns
+    -------
+    float
+        Limit [m/s^2].
+    """
+    choice("track", track, TRACK_FORMS)
+    return EN1990_DECK_ACCELERATION_LIMITS[track]
+
+
+def en1990_comfort_levels() -> dict[str, float]:
+    """EN 1990 A2.4.4.3: vertical carbody acceleration of each passenger-comfort level.
+
+    1.0 m/s^2 very good, 1.3 m/s^2 good, 2.0 m/s^2 acceptable (the level names as the project's
+    record of the code gives them).
+
+    Returns
+    -------
+    dict of str to float
+        Level name to its acceleration limit [m/s^2], best level first (a new dict).
+    """
+    return dict(EN1990_COMFORT_LEVELS)
+
+
+def en1990_deflection_limit(span_length: float) -> float:
+    """EN 1990 A2.4.4.2.3: maximum total vertical deflection L / 600.
+
+    Under Load Model 71 times Phi (and SW/0 where relevant), measured along any track. Holds for
+    span_length > 0.
+
+    Parameters
+    ----------
+    span_length : float
+        Span L [m].
+
+    Returns
+    -------
+    float
+        Deflection limit [m] (a magnitude).
+    """
+    return number("span_length", span_length, "m", "positive") / EN1990_DEFLECTION_RATIO
+
+
+EN1990_ACCELERATION_FREQUENCY = 30.0
+"""EN 1990 A2.4.4.2.1(4): deck accelerations are counted up to at least this frequency [Hz]."""
+EN1990_FIRST_MODE_FACTOR = 1.5
+"""... and up to 1.5 times the first vertical bending frequency."""
+
+
+def en1990_acceleration_frequency(vertical_bending_frequencies: np.ndarray) -> float:
+    """EN 1990 A2.4.4.2.1(4): the highest frequency to count in the deck's acceleration,
+    max(30 Hz, 1.5 f_1, f_3), f_i the deck's vertical bending frequencies [Hz].
+
+    Parameters
+    ----------
+    vertical_bending_frequencies : numpy.ndarray
+        The deck's vertical bending frequencies, ascending [Hz] (at least the first).
+    """
+    values = np.asarray(vertical_bending_frequencies, dtype=float)
+    if values.size < 1 or not np.all(values > 0):
+        raise ParameterError(
+            f"vertical_bending_frequencies must be > 0 [Hz], at least one, got {values!r}"
+        )
+    third = float(values[2]) if values.size > 2 else 0.0
+    return max(EN1990_ACCELERATION_FREQUENCY, EN1990_FIRST_MODE_FACTOR * float(values[0]), third)
 
 
 @dataclass(frozen=True, slots=True)

@@ -39,15 +39,10 @@ from typing import Any
 
 import numpy as np
 
-from .arguments import choice, number
-from .codes import (
-    MAINTENANCE_LEVELS,
-    en1990_deflection_limit,
-    en1991_determinant_length,
-    en1991_phi2,
-    en1991_phi3,
-)
-from .errors import ParameterError
+from ..arguments import choice, number
+from ..errors import ParameterError
+from .en1990 import en1990_deflection_limit
+from .en1991 import MAINTENANCE_LEVELS, en1991_determinant_length, en1991_phi2, en1991_phi3
 
 __all__ = [
     "LM71_AXLE_LOAD",
@@ -237,10 +232,10 @@ def _beam_lines(bridge: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, float 
     deflections) and the rotation rx at every node; the first lateral frequency."""
     import scipy.sparse.linalg
 
-    from .bridge.beam import beam_model
-    from .bridge.modes import beam_modes
-    from .bridge.parameters import DOF_NAMES
-    from .bridge.sections import Readings
+    from ..bridge.beam import beam_model
+    from ..bridge.modes import beam_modes
+    from ..bridge.parameters import DOF_NAMES
+    from ..bridge.sections import Readings
 
     model = beam_model(bridge)
     nodes = np.asarray(model.node_positions, dtype=float)

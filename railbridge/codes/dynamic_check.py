@@ -1,9 +1,9 @@
 """The EN 1991-2 dynamic check of a bridge: every HSLM-A train over the speed range.
 
-EN 1991-2:2003, 6.4.6: the moving-force model of each train (:mod:`railbridge.axle_trains`)
+EN 1991-2:2003, 6.4.6: the moving-force model of each train (:mod:`railbridge.loads.axle_trains`)
 crosses the deck's modal model (:func:`railbridge.bridge.modal_passage.solve_modal_passage`,
 modes to 700 Hz with the static correction) at every speed from 40 m/s to 1.2 x the line speed
-(:func:`railbridge.codes.en1991_speed_range`, refined around the resonant speeds n_0 D / i);
+(:func:`railbridge.codes.en1991.en1991_speed_range`, refined around the resonant speeds n_0 D / i);
 the deck's peak vertical acceleration over the span, of the modes up to max(30 Hz, 1.5 n_0,
 n_3) (EN 1990 A2.4.4.2.1: the modes counted, not a filter), is checked against 3.5 or 5 m/s^2; the
 mid-span deflection's dynamic enhancement phi'_dyn = max |y_dyn| / max |y_stat| - 1 (6.4.6.5)
@@ -28,23 +28,26 @@ from typing import Any
 
 import numpy as np
 
-from .arguments import choice, number
-from .axle_trains import HSLM_A, AxleTrain, hslm_a_trains, hslm_b
-from .bridge.beam import BeamModel, beam_model
-from .bridge.damping import RayleighDamping, rayleigh_coefficients
-from .bridge.imported import ImportedBridge, ImportedModes
-from .bridge.imported_passage import solve_imported_passage, static_imported_response
-from .bridge.modal_passage import solve_modal_passage
-from .bridge.modes import beam_modes
-from .bridge.moving_loads import MovingLoads, constant_force_pairs
-from .bridge.parameters import Bridge
-from .bridge.sections import Readings
-from .budget import check_eigen_analysis
-from .codes import (
+from ..arguments import choice, number
+from ..bridge.beam import BeamModel, beam_model
+from ..bridge.damping import RayleighDamping, rayleigh_coefficients
+from ..bridge.imported import ImportedBridge, ImportedModes
+from ..bridge.imported_passage import solve_imported_passage, static_imported_response
+from ..bridge.modal_passage import solve_modal_passage
+from ..bridge.modes import beam_modes
+from ..bridge.parameters import Bridge
+from ..bridge.sections import Readings
+from ..budget import check_eigen_analysis
+from ..constants import STANDARD_GRAVITY
+from ..errors import ParameterError
+from ..loads.axle_trains import HSLM_A, AxleTrain, hslm_a_trains, hslm_b
+from ..loads.moving_loads import MovingLoads, constant_force_pairs
+from ..study.executors import LocalPool
+from ..study.store import RECORD_FORMAT, ScenarioStore, canonical_json, exudyn_version, plain_inputs
+from ..version import __version__
+from .en1990 import TRACK_FORMS, en1990_acceleration_frequency, en1990_deck_acceleration_limit
+from .en1991 import (
     BRIDGE_TYPES,
-    TRACK_FORMS,
-    en1990_acceleration_frequency,
-    en1990_deck_acceleration_limit,
     en1991_additional_damping,
     en1991_damping,
     en1991_determinant_length,
@@ -55,18 +58,7 @@ from .codes import (
     en1991_phi3,
     en1991_speed_range,
 )
-from .constants import STANDARD_GRAVITY
-from .errors import ParameterError
 from .lm71 import LM71Check, check_options, lm71_check
-from .study.executors import LocalPool
-from .study.store import (
-    RECORD_FORMAT,
-    ScenarioStore,
-    canonical_json,
-    exudyn_version,
-    plain_inputs,
-)
-from .version import __version__
 
 __all__ = ["BridgeCheck", "TrainSweep", "check_bridge", "check_damping", "train_sweep"]
 
@@ -161,12 +153,12 @@ class BridgeCheck:
         is 1 + phi'_dyn + phi''/2.
     lm71 : LM71Check or None
         The static checks of EN 1990 A2.4.4.2 under LM71 x alpha x Phi (deflection, twist, the
-        first lateral frequency: :func:`railbridge.lm71.lm71_check`).
+        first lateral frequency: :func:`railbridge.codes.lm71.lm71_check`).
     vehicle_sweeps : tuple of VehicleTrainSweep
         Trains of vehicle models run with their dynamics (the comfort check).
     hslm_set : tuple of (tuple of str, str)
         Table 6.4's HSLM for the bridge (``("HSLM-A",)``, ``("HSLM-B",)`` or both) and the
-        reason (:func:`railbridge.codes.en1991_hslm_set`).
+        reason (:func:`railbridge.codes.en1991.en1991_hslm_set`).
     """
 
     bridge: str
@@ -395,13 +387,13 @@ def vehicle_train_sweep(
     (:class:`VehicleTrainSweep`)."""
     import dataclasses
 
-    from .analysis import run_scenario, span_deflections
-    from .bridge.parameters import BridgeDamping
-    from .codes import en1990_comfort_levels
-    from .irregularities import load_irregularities
-    from .parameters import Meta
-    from .scenario import Conditions, ModelNames, PassageOptions, QuasiStaticOptions, Scenario
-    from .vehicles.run_options import RunOptions
+    from ..analysis import run_scenario, span_deflections
+    from ..bridge.parameters import BridgeDamping
+    from ..parameters.schema import Meta
+    from ..scenario import Conditions, ModelNames, PassageOptions, QuasiStaticOptions, Scenario
+    from ..track.irregularities import load_irregularities
+    from ..vehicles.run_options import RunOptions
+    from .en1990 import en1990_comfort_levels
 
     levels = en1990_comfort_levels()
     choice("comfort", comfort, tuple(levels))
@@ -720,14 +712,14 @@ def check_bridge(
     speed_step : float
         [m/s] (1 km/h by default), four times finer near the resonant speeds.
     trains : sequence of AxleTrain, optional
-        The trains to run; by default Table 6.4's (:func:`railbridge.codes.en1991_hslm_set`):
+        The trains to run; by default Table 6.4's (:func:`railbridge.codes.en1991.en1991_hslm_set`):
         the ten HSLM-A, or HSLM-B for a simply supported span under 7 m (then ``hslm_b`` is
         required).
     hslm_b : (int, float), optional
         HSLM-B's N [-] and d [m], read from the standard's figure for the span: its train is
-        run beside the others (:func:`railbridge.axle_trains.hslm_b`).
+        run beside the others (:func:`railbridge.loads.axle_trains.hslm_b`).
     bridge_type : str
-        For the damping of Table 6.6 (:data:`railbridge.codes.BRIDGE_TYPES`).
+        For the damping of Table 6.6 (:data:`railbridge.codes.en1991.BRIDGE_TYPES`).
     track : {"ballasted", "direct"}
         For the acceleration limit.
     damping_ratio : float, optional
@@ -753,7 +745,7 @@ def check_bridge(
     choice("track", track, TRACK_FORMS)
     line = number("line_speed", line_speed, "m/s", "positive")
     alpha = check_options(alpha, maintenance)  # the static checks' options, before any work
-    from .codes import en1990_comfort_levels
+    from .en1990 import en1990_comfort_levels
 
     choice("comfort", comfort, tuple(en1990_comfort_levels()))
     vehicle_step = number("vehicle_speed_step", vehicle_speed_step, "m/s", "positive")

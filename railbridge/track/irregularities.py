@@ -37,10 +37,10 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from .arguments import choice, finite_array, number, suggest
-from .errors import ParameterError
-from .parameters import Meta, Parameters, build_table, quantity, read_toml, resolve
-from .parameters import choice as choice_field
+from ..arguments import choice, finite_array, number, suggest
+from ..errors import ParameterError
+from ..parameters.catalogue import read_toml, resolve
+from ..parameters.schema import Meta, Parameters, build_table, choice_field, quantity_field
 
 __all__ = [
     "DIRECTIONS",
@@ -224,12 +224,14 @@ class Undulation(Parameters):
 
     rail: str = choice_field(RAILS)
     direction: str = choice_field(DIRECTIONS)
-    amplitude: float = quantity("m", "non_negative", bounds=(0.0, 1.0), usual=(0.0, 0.05))
-    length: float = quantity("m", bounds=(1e-3, 1e5), usual=(1.0, 5000.0))
-    half_waves: float = quantity("-", bounds=(1e-6, 1e6))
-    phase: float = quantity("rad", "any", default=0.0, bounds=(-1e4, 1e4), usual=(-100.0, 100.0))
-    start: float | None = quantity("m", "any", default=None, bounds=(-1e6, 1e6))
-    end: float | None = quantity("m", "any", default=None, bounds=(-1e6, 1e6))
+    amplitude: float = quantity_field("m", "non_negative", bounds=(0.0, 1.0), usual=(0.0, 0.05))
+    length: float = quantity_field("m", bounds=(1e-3, 1e5), usual=(1.0, 5000.0))
+    half_waves: float = quantity_field("-", bounds=(1e-6, 1e6))
+    phase: float = quantity_field(
+        "rad", "any", default=0.0, bounds=(-1e4, 1e4), usual=(-100.0, 100.0)
+    )
+    start: float | None = quantity_field("m", "any", default=None, bounds=(-1e6, 1e6))
+    end: float | None = quantity_field("m", "any", default=None, bounds=(-1e6, 1e6))
 
     def _check(self) -> None:
         if self.start is not None and self.end is not None and not self.start < self.end:
@@ -276,10 +278,10 @@ class Notch(Parameters):
         those of the vehicle type, checked against the vehicle by the run, not here.
     """
 
-    circumference: float = quantity("m", bounds=(0.1, 20.0), usual=(1.5, 4.5))
-    first_impact: float = quantity("m", "any", bounds=(-1e6, 1e6))
-    depth: float = quantity("m", "non_negative", bounds=(0.0, 0.05), usual=(0.0, 0.005))
-    length: float = quantity("m", bounds=(1e-4, 20.0), usual=(0.005, 0.2))
+    circumference: float = quantity_field("m", bounds=(0.1, 20.0), usual=(1.5, 4.5))
+    first_impact: float = quantity_field("m", "any", bounds=(-1e6, 1e6))
+    depth: float = quantity_field("m", "non_negative", bounds=(0.0, 0.05), usual=(0.0, 0.005))
+    length: float = quantity_field("m", bounds=(1e-4, 20.0), usual=(0.005, 0.2))
     cars: tuple[int, ...] = ()
     wheels: tuple[str, ...] = ()
 
@@ -313,7 +315,7 @@ class Notch(Parameters):
 
 @dataclass(frozen=True, slots=True)
 class RandomTrack(Parameters):
-    """A random track drawn from a standard spectrum (:mod:`railbridge.track_spectra`): each
+    """A random track drawn from a standard spectrum (:mod:`railbridge.track.spectra`): each
     rail's vertical and lateral irregularity from the four components (profile, alignment,
     cross level, gauge) of one sample.
 
@@ -321,12 +323,12 @@ class RandomTrack(Parameters):
     ----------
     spectrum : str
         ``"fra-1"`` ... ``"fra-6"``, ``"german-low"``, ``"german-high"``, or a CSV file of a
-        user spectrum (:func:`railbridge.track_spectra.csv_spectrum`; a path relative to the
+        user spectrum (:func:`railbridge.track.spectra.csv_spectrum`; a path relative to the
         irregularity file).
     seed : int
         The sample's seed (>= 0): the same seed, the same track.
     band : (float, float)
-        (shortest, longest) wavelength [m]; default :data:`railbridge.track_spectra.DEFAULT_BAND`.
+        (shortest, longest) wavelength [m]; default :data:`railbridge.track.spectra.DEFAULT_BAND`.
     start : float
         Track position where the sample begins [m] (the runs must stay on it).
     length : float
@@ -335,12 +337,12 @@ class RandomTrack(Parameters):
 
     spectrum: str = "fra-5"
     seed: int = 0
-    band: tuple[float, float] = quantity("m", default=(1.0, 150.0), bounds=(1e-2, 1e4))
-    start: float = quantity("m", "any", default=-1000.0, bounds=(-1e6, 1e6))
-    length: float = quantity("m", default=2000.0, bounds=(1.0, 1e6))
+    band: tuple[float, float] = quantity_field("m", default=(1.0, 150.0), bounds=(1e-2, 1e4))
+    start: float = quantity_field("m", "any", default=-1000.0, bounds=(-1e6, 1e6))
+    length: float = quantity_field("m", default=2000.0, bounds=(1.0, 1e6))
 
     def _check(self) -> None:
-        from .track_spectra import SPECTRA
+        from .spectra import SPECTRA
 
         if not isinstance(self.spectrum, str) or not (
             self.spectrum in SPECTRA or self.spectrum.endswith(".csv")
@@ -363,7 +365,7 @@ class RandomTrack(Parameters):
             )
 
     def sample(self) -> Any:
-        """The sample (:class:`railbridge.track_spectra.TrackSample`), drawn once a process."""
+        """The sample (:class:`railbridge.track.spectra.TrackSample`), drawn once a process."""
         return _random_sample(self.spectrum, tuple(self.band), self.seed, self.start, self.length)
 
 
@@ -371,7 +373,7 @@ class RandomTrack(Parameters):
 def _random_sample(
     name: str, band: tuple[float, float], seed: int, start: float, length: float
 ) -> Any:
-    from .track_spectra import sample_track, spectrum
+    from .spectra import sample_track, spectrum
 
     return sample_track(spectrum(name), band=band, length=length, seed=seed, start=start)
 
