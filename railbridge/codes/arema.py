@@ -65,8 +65,8 @@ def arema_concrete_impact(span_length: float) -> float:
     """AREMA chapter 8 (concrete structures) impact factor (clause text to confirm).
 
     With L in feet: I = 225 / sqrt(L) [%] for 14 < L <= 127 ft, 60 % for L <= 14 ft, 20 % for
-    L > 127 ft; 1.207 at 36 m. The project's record marks this rule "to confirm": the clause text
-    could not be opened. Holds for span_length > 0.
+    L > 127 ft; 1.207 at 36 m. The rule is to confirm: it was not checked against the clause
+    text, which could not be opened. Holds for span_length > 0.
 
     Parameters
     ----------

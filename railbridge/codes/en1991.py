@@ -395,8 +395,8 @@ def en1991_damping(bridge_type: str, span_length: float) -> float:
 
     Steel and composite 0.5 + 0.125 (20 - L) % below 20 m, 0.5 % above; prestressed concrete
     1.0 + 0.07 (20 - L) % and 1.0 %; filler beam and reinforced concrete 1.5 + 0.07 (20 - L) % and
-    1.5 %. (The values as recorded in shared/CODES.md from open implementations and memory of
-    the standard: check them against the printed table.)
+    1.5 %. (These values were taken from open implementations of the standard and from memory
+    of it, not read from its printed text: check them against the printed Table 6.6.)
 
     Parameters
     ----------
@@ -416,8 +416,8 @@ def en1991_additional_damping(span_length: float) -> float:
     """EN 1991-2:2003, 6.4.6.4(4), eq. (6.13), Figure 6.15: the additional damping for spans
     below 30 m where the vehicle-bridge interaction is not modelled [-] (a fraction):
     dzeta = (0.0187 L - 0.00064 L^2) / (1 - 0.0441 L - 0.0044 L^2 + 0.000255 L^3) %, zero from
-    30 m on; the total damping is zeta + dzeta (eq. 6.14). (From shared/CODES.md, recorded from
-    memory of the standard: check it against the printed text.)
+    30 m on; the total damping is zeta + dzeta (eq. 6.14). (The formula was recalled from the
+    standard, not read from its printed text: check it against eq. (6.13) and Figure 6.15.)
 
     Parameters
     ----------

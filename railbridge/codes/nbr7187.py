@@ -48,7 +48,7 @@ def nbr7187_lateral_force(heaviest_axle_load: float) -> float:
     """Lateral (nosing) force of the former NBR 7187: 20 % of the heaviest axle load.
 
     Horizontal, normal to the track, at the top of the rail (clause number to confirm: the
-    project's record of the code could not open the clause text). Holds for a load > 0.
+    clause text could not be opened). Holds for a load > 0.
 
     Parameters
     ----------

@@ -31,8 +31,9 @@ def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
         G = max_k (1 - exp(-2 pi zeta x_k / lambda)) / (zeta x_k)
                   sqrt((sum_(i<=k) P_i cos(2 pi x_i / lambda))^2 + (sum_(i<=k) P_i sin(...))^2),
 
-    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0), as in
-    shared/CODES.md. A screening estimate beside the time integration: against the first mode's
+    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0), the
+    formula as open implementations of ERRI D214's method write it (not read from the report
+    itself). A screening estimate beside the time integration: against the first mode's
     time integration at the resonant speeds of HSLM-A it was -2.5 to +4.7 % (mostly high) on
     two spans, and zero where the span cancels the excitation (A = 0 at L / lambda = 1.5:
     the integration then gives a small peak from the train's entry and exit; tests/test_hslm.py).

@@ -5,12 +5,15 @@ The ten HSLM-A trains of EN 1991-2 are generated from their four parameters by t
 rule of the standard's figure (:func:`hslm_a`).
 
 Source of HSLM-A: EN 1991-2:2003, 6.4.6.1.1, Figure 6.12 and Table 6.3 (the universal dynamic
-train HSLM-A; the brief's "Annex E, Table E.1" numbering). The parameters N (intermediate
-coaches), D (coach length), d (bogie axle spacing) and P (point force) below, and the rule, agree
-in six public implementations (recorded in ``shared/CODES.md``); the rule: a power car with axles
-at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart), N + 1 shared
-(Jacobs) bogies of two axles d apart with their centres D apart, the first at 18.7625 + D from
-the head, and the rear half the mirror image of the front: 2 N + 14 axles over
+train HSLM-A; some summaries number it Annex E, Table E.1). The parameters N (intermediate
+coaches), D (coach length), d (bogie axle spacing) and P (point force) below, and the rule, were
+read from open implementations of the standard's tables, not from its printed text; they agree
+with the axle lists of UPM's caldintav v3.0 (github.com/khanh-nguyen-gia/caldintav) and of
+SincBridgeDynamics.jl (github.com/antonioaro/SincBridgeDynamics.jl, ``src/TRAIN_MODELS.jl``):
+``tests/test_hslm.py`` compares A1's axles and every train's length with them. The rule: a power
+car with axles at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart),
+N + 1 shared (Jacobs) bogies of two axles d apart with their centres D apart, the first at
+18.7625 + D from the head, and the rear half the mirror image of the front: 2 N + 14 axles over
 37.525 + (N + 2) D m, all of load P.
 
 HSLM-B (:func:`hslm_b`, for simply supported spans under 7 m, EN 1991-2 6.4.6.1.1(2) and Table

@@ -21,8 +21,9 @@ at track position x is therefore ``rail(x) - notch(x)``; its lateral one is ``ra
 
 References
 ----------
-The paper: ``shared/paper/railway-bridge-irregularities-paper.txt``, section 2.2, Eqs. 1 and 2
-and Figures 3 to 5.
+The paper: *Characterization of track geometric imperfections leading to maximal dynamic
+amplification of internal forces in railway bridges*, section 2.2, Eqs. 1 and 2 and Figures 3 to
+5.
 """
 
 from __future__ import annotations
