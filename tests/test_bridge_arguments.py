@@ -2,7 +2,7 @@
 
 Every public function of :mod:`railbridge.bridge` and :mod:`railbridge.closed_form` checks its
 arguments at the top and raises :class:`railbridge.errors.ParameterError` naming the argument,
-the value and the unit (STYLE.md, practice 7).
+the value and the unit (the project's rule for bad input).
 """
 
 from __future__ import annotations

@@ -45,8 +45,9 @@ NUMBER_OF_MODES = 40
 """Terms of Frýba's series: converged far below the tolerances (terms fall as j^-4)."""
 
 FRYBA_TOLERANCE = 0.01
-"""Largest mid-span deflection error over the history, relative to the peak [-] (the issue's 1 %;
-measured at most 0.11 %: 72 elements and a 1 ms step)."""
+"""Largest mid-span deflection error over the history, relative to the peak [-] (1 %: the
+accuracy required of the FE passage against Frýba's series, room for the discretisation in space
+and time; measured at most 0.11 %: 72 elements and a 1 ms step)."""
 
 QUASI_STATIC_SPEED = 0.25
 """Speed of the slow crossing [m/s]: V / V_cr = 0.001, so the dynamic part is about 0.1 %."""
@@ -55,8 +56,9 @@ QUASI_STATIC_TIME_STEP = 0.02
 """Step of the slow crossing [s]: 7 200 steps; the first mode is not excited."""
 
 STATIC_TOLERANCE = 0.005
-"""Influence-line tolerance relative to the largest value of the line [-] (the issue's 0.5 %;
-measured at most 0.1 %, the dynamic part at V / V_cr = 0.001)."""
+"""Influence-line tolerance relative to the largest value of the line [-] (0.5 %: the accuracy
+required of the static influence lines, room for the dynamic part of a crossing that is slow but
+not static; measured at most 0.1 %, the dynamic part at V / V_cr = 0.001)."""
 
 REST_ACCELERATION_TOLERANCE = 1e-4
 """Largest acceleration of the deck at rest under its weight [m/s^2, rad/s^2]: round-off of the

@@ -1,9 +1,10 @@
-"""Closed-form oracle: the design-code formulas of ``shared/CODES.md`` and the checks built on them.
+"""Closed-form oracle: the design-code formulas, clause by clause, and the checks built on them.
 
 Sources: former ABNT NBR 7187 (the paper's Eq. 3: phi = 1.321 at 36 m); AREMA Manual for Railway
 Engineering, chapters 15 and 8 (the paper names AREMA's 1.228 for its 36 m span); EN 1991-2:2003,
-6.4.4, 6.4.5.2, 6.4.6.5 and Annex C; EN 1990:2002/A1:2005 Annex A2. The values at 36 m are those of
-``shared/CODES.md``, quoted to the decimals given there.
+6.4.4, 6.4.5.2, 6.4.6.5 and Annex C; EN 1990:2002/A1:2005 Annex A2. The values at 36 m are worked
+by hand from each clause's formula (AREMA 1.228 and 1.207, Phi_2 1.068, Phi_3 1.102, the
+frequency limits 2.826 and 6.494 Hz of Figure 6.10), quoted to three decimals.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ SPAN = 36.0
 QUOTED_DECIMALS = 3
 """Decimals the published coefficients are quoted to [-]."""
 FREQUENCY_DECIMALS = 3
-"""Decimals of the frequency limits in CODES.md [Hz]."""
+"""Decimals the frequency limits are worked to by hand [Hz]."""
 ROUND_OFF = 1e-12
 """Relative tolerance of identities that hold to round-off [-]."""
 

@@ -1,5 +1,5 @@
-"""The fast rigid-deck run against the direct fine-step run (the issue's reference), and its parts
-against closed forms.
+"""The fast rigid-deck run against the direct fine-step run (the reference), and its parts against
+closed forms.
 
 The fast run (the default) steps finely only around each notch impact and coarsely elsewhere
 (``stepping = "variable"``) and gives Exudyn the rail undulations as symbolic functions of time
@@ -23,8 +23,9 @@ from railbridge.vehicles.base import WheelSpec
 from railbridge.vehicles.rigid_deck import notch_window_grid, on_fine_grid
 
 CONTACT_FORCE_TOLERANCE = 0.005
-"""The issue's target: contact forces within 0.5 % of the fine-step reference, peak-normalised
-(the largest dynamic contact force of the run), notch peaks included."""
+"""0.5 %: the fast run stands in for the fine-step one only if the contact forces it hands the
+bridge stay this close to the reference's, peak-normalised (the largest dynamic contact force of
+the run), notch peaks included."""
 CARBODY_ACCELERATION_TOLERANCE = 0.005
 """The carbody's vertical and lateral accelerations (what ride comfort reads) within 0.5 % of the
 reference, each normalised by its own peak. (Its yaw acceleration, 0.006 rad/s^2 at peak with

@@ -5,12 +5,14 @@ Oracles:
 - HSLM-A geometry: the axle list of HSLM-A1 as published in UPM's caldintav (``a01.def``) and the
   trains' numbers of axles 2 N + 14, lengths 37.525 + (N + 2) D and weights (2 N + 14) P, the
   composition of EN 1991-2 Figure 6.12 checked axle by axle against caldintav's and
-  SincBridgeDynamics' lists (``shared/CODES.md``, the research notes);
+  SincBridgeDynamics' lists (github.com/khanh-nguyen-gia/caldintav,
+  github.com/antonioaro/SincBridgeDynamics.jl);
 - the resonant speeds v_i = n_0 D / i (EN 1991-2 eq. 6.9) by hand;
 - the passage: modal superposition written here independently of the production path, each mode
   integrated exactly for loads linear over a step (the matrix exponential of the augmented
   system), on a step five times finer, against :func:`simple_span_passage` (Newmark's
-  recurrence): mid-span displacement and acceleration within 0.5 % (the issue's target);
+  recurrence): mid-span displacement and acceleration within 0.5 % (the accuracy required of
+  the passage the EN 1991-2 check runs);
 - the static correction: a train crawling over the span gives the exact static deflection of its
   point loads (Timoshenko and Gere's formula, and P L^3 / 48 E I at mid-span).
 """
@@ -35,7 +37,8 @@ from railbridge.verification import (
 )
 
 PASSAGE_TOLERANCE = 0.005
-"""The issue's 0.5 % on displacement and acceleration."""
+"""0.5 % on displacement and acceleration: the accuracy required of the simple span's passage
+for the EN 1991-2 check."""
 SPAN = SimpleSpan(
     span_length=20.0, first_frequency=5.0, mass_per_length=15_000.0, damping_ratio=0.01
 )
@@ -135,8 +138,9 @@ REAL_TRAINS = {
     "ave-s100": (52, 393.31, 8429.2),
     "ave-s103": (32, 193.30, 4737.6),
 }
-"""The real trains' totals: ICE 2 and Talgo 350 from IAPF Annex C (via xcfem), AVE S-100 from
-caldintav's list, AVE S-103 from Goicolea (2014) (the research notes of shared/CODES.md)."""
+"""The real trains' totals: ICE 2 and Talgo 350 from IAPF Annex C (via xcfem,
+github.com/xcfem/xc), AVE S-100 from caldintav's list, AVE S-103 from Goicolea (2014,
+oa.upm.es/43946); each source is cited in its file's ``[meta]`` in ``models/axle_trains/``."""
 
 
 @pytest.mark.parametrize("name", sorted(REAL_TRAINS))

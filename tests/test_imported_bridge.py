@@ -45,7 +45,8 @@ def paper_runs(tmp_path_factory):
 
 
 def test_the_paper_scenario_on_imported_modes_against_our_fe_passage(paper_runs):
-    # every Table 4 maximum within 1 % of the FE passage's train part (the target);
+    # every Table 4 maximum within 1 % of the FE passage's train part (the accuracy required of
+    # a bridge imported from its modes against the same beam's FE passage);
     # measured: 0.6 % on the horizontal moment, the others 0.03-0.7 %
     imported, fe, base = paper_runs
     for item in TABLE4:

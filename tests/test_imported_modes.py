@@ -99,7 +99,8 @@ def test_the_opensees_modes_against_our_beam(exported):
 def test_the_paper_scenario_on_the_opensees_modes_against_our_fe_passage(exported, tmp_path):
     # the paper's n = 5 scenario on a bridge file naming the OpenSees export (with our beam's
     # Rayleigh damping mode by mode): every Table 4 maximum within 1 % of our FE passage's train
-    # part, the target (measured 0.05-0.7 %), the deck acceleration 0.1 %
+    # part, the accuracy required of a bridge imported from its modes (measured 0.05-0.7 %), the
+    # deck acceleration 0.1 %
     import dataclasses
     import json
 

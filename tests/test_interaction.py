@@ -31,7 +31,8 @@ SPEED = 100 / 3.6
 MODES = 10
 
 TOLERANCE = 0.005
-"""The issue's 0.5 % on the peak mid-span deflection and the peak vehicle acceleration."""
+"""0.5 % on the peak mid-span deflection and the peak vehicle acceleration: the accuracy required
+of the coupled crossing against the independent ODE solution."""
 
 
 def paper_beam(bridge):

@@ -3,9 +3,10 @@
 ``railbridge run`` compares the condensed loads with the wheel-by-wheel ones on the modal bridge
 (``comparison_bridge_model="modal"``: both load models on the beam's modes to the cutoff with the
 static correction), beside an FE run. Oracle: the same two passages on the FE bridge (the second
-method, the 438-DOF beam stepped by Exudyn). Tolerance: issue 10's accuracy of the modal bridge,
-0.5 % of the peak, on every compared maximum of both load models (measured: 0.11 % at most, on
-the paper's n = 8.7 scenario's Z reaction at node 2; 0.02 % or less on every other).
+method, the 438-DOF beam stepped by Exudyn). Tolerance: the accuracy required of the modal bridge
+against the FE bridge, 0.5 % of the peak, on every compared maximum of both load models
+(measured: 0.11 % at most, on the paper's n = 8.7 scenario's Z reaction at node 2; 0.02 % or less
+on every other).
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Bad parameter files and values: each raises ParameterError naming file, table, key, value, unit.
 
-The oracle is the issue's list of cases: an unknown key (with a "did you mean"), a missing key, a
-non-positive mass, inertia or stiffness, a negative damping, inconsistent geometry (bogie centres
-farther apart than the car is long, a wheelbase longer than the bogie spacing).
+The oracle is a list of cases written from the rules a parameter file obeys: an unknown key
+(with a "did you mean"), a missing key, a non-positive mass, inertia or stiffness, a negative
+damping, inconsistent geometry (bogie centres farther apart than the car is long, a wheelbase
+longer than the bogie spacing).
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Published table: the car's natural frequencies against Table 3 of the paper.
 
-Source: the paper's Table 3 (car column), as mended in shared/paper/TABLES.md, stored in
-models/published/paper-table3.toml. The frequencies are computed by Exudyn on the assembled car
-(wheel contact points held), in the paper's linear reading (modes about the unloaded state).
+Source: the paper's Table 3 (car column), stored in models/published/paper-table3.toml (its
+``[meta]`` states how its labels are read). The frequencies are computed by Exudyn on the
+assembled car (wheel contact points held), in the paper's linear reading (modes about the unloaded
+state).
 """
 
 from __future__ import annotations
@@ -14,7 +15,8 @@ from railbridge.parameters import load_published
 from railbridge.vehicles.modes import vehicle_modes
 
 TABLE3_TOLERANCE = 0.01
-"""The issue's target: each of the ten lowest car frequencies within 1 % of Table 3."""
+"""Each of the ten lowest car frequencies within 1 % of Table 3: the accuracy required to call the
+car column reproduced, room for the reading of Table 1's distances (an assumption)."""
 
 
 @pytest.fixture(scope="module")

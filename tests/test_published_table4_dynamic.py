@@ -2,8 +2,9 @@
 
 - Table 4 (n = 5 column) of the paper: the vertical support reactions are dominated by the deck's
   self weight and the static train load, so they must come within 3 % whatever the unknown
-  irregularity amplitudes (the issue's target). The other rows depend on those amplitudes; they
-  are reported in the issue notes, not asserted here.
+  irregularity amplitudes (a larger error would be a modelling error, not an unknown amplitude).
+  The other rows depend on those amplitudes; the report of ``railbridge run paper-n5`` prints
+  them beside the paper's, and they are not asserted here.
 - Second method: the modal bridge (modes up to 100 Hz plus the static correction of the rest)
   against the 438-DOF finite-element bridge, on the same loads.
 - The two load models (condensed at the centre of gravity, wheel by wheel) run from the same car
@@ -24,7 +25,8 @@ from railbridge.quantities import TABLE4_QUANTITIES
 from railbridge.scenario import load_scenario
 
 REACTION_TOLERANCE = 0.03
-"""The issue's target for the vertical reactions against Table 4 (n = 5)."""
+"""The vertical reactions against Table 4 (n = 5): 3 %, since the deck's self weight and the
+static train load make most of them, whatever the paper's unknown irregularity amplitudes."""
 MODAL_TOLERANCE = 0.02
 """Modal (100 Hz, static correction) against FE, relative to each history's peak. Measured: 1.3 %
 for the lateral reactions (a 5 kN peak, the small difference of the inertia of the truncated
@@ -82,7 +84,8 @@ def test_any_section_gives_the_stored_histories(paper_n5):
 
 
 STANDING_TOLERANCE = 0.005
-"""The issue's 0.5 %, relative to the car's share of the moment."""
+"""0.5 %, relative to the car's share of the moment: room for the small dynamic part of a crossing
+at 1 m/s, which is slow but not static."""
 
 
 def test_a_car_nearly_standing_on_the_span(gravity):

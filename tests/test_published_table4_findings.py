@@ -35,7 +35,8 @@ PHASES = 8
 """Equal shifts of the undulations' phase over which the envelope is taken."""
 MOMENT = "vertical bending moment midspan"
 QUASI_STATIC_AMPLIFICATION_TOLERANCE = 0.005
-"""The issue's target: the amplification of a case without irregularities at low speed is 1."""
+"""The amplification of a case without irregularities at low speed is 1 within 0.5 %: such a
+crossing has almost no dynamic part, so a larger departure would be an error of the chain."""
 LOW_SPEED = 2.0
 """A crossing slow against the deck's first period (36 m / 2 m/s = 18 s against 0.3 s) [m/s]."""
 

@@ -1,9 +1,11 @@
 """Published-table oracle: the quasi-static column of the paper's Table 4; closed forms beside it.
 
-Source: the paper (``shared/paper/railway-bridge-irregularities-paper.txt``), section 3 and
-Table 4, first column, as cleaned in ``shared/paper/TABLES.md``: torsion at quarter span
--1 677 kN m, horizontal and vertical bending moments at mid-span -269 and -25 196 kN m, mid-span
-displacement -38.35 mm, Y reactions 41 kN, Z reactions 3 095 kN, all with the deck's own weight.
+Source: the paper (*Characterization of track geometric imperfections leading to maximal dynamic
+amplification of internal forces in railway bridges*), section 3 and Table 4, first column, as
+stored in ``models/published/paper-table4.toml`` (its ``[meta]`` states the two slips of the
+printed table it mends): torsion at quarter span -1 677 kN m, horizontal and vertical bending
+moments at mid-span -269 and -25 196 kN m, mid-span displacement -38.35 mm, Y reactions 41 kN,
+Z reactions 3 095 kN, all with the deck's own weight.
 
 Assumptions of the reproduction (none fitted to the table):
 
@@ -75,7 +77,7 @@ TABLE4_QUASI_STATIC = {
     "Z reaction node 1": 3095e3,
     "Z reaction node 2": 3095e3,
 }
-"""Table 4, quasi-static column [N m, m, N] (shared/paper/TABLES.md)."""
+"""Table 4, quasi-static column [N m, m, N] (as in ``models/published/paper-table4.toml``)."""
 
 BY_MAGNITUDE = {"horizontal bending moment midspan", "Y reaction node 1", "Y reaction node 2"}
 """Rows whose sign depends on the nosing force's unstated direction (module docstring)."""

@@ -25,7 +25,8 @@ from railbridge.verification import (
 )
 
 FREQUENCY_RESPONSE_TOLERANCE = 0.01
-"""The issue's target: steady-state amplitude and phase within 1 % of the frequency response."""
+"""Steady-state amplitude and phase within 1 % of the frequency response: room for the time
+step's error and for the fit of the steady state, while a wrong model would be far off."""
 STEP = 2e-3
 """Time step of these runs [s]: Newmark's period error at 3.3 Hz is (w h)^2 / 12 = 1.4e-4."""
 SPEED = 20.0

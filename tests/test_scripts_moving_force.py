@@ -14,7 +14,8 @@ import numpy as np
 from railbridge.closed_form import moving_force_deflection
 
 PEAK_TOLERANCE = 0.01
-"""The issue's 1 % on the peak mid-span deflection (measured 0.01 % with the quick 2 ms step)."""
+"""1 % on the peak mid-span deflection, the accuracy required of the FE passage against Frýba's
+series (measured 0.01 % with the quick 2 ms step)."""
 
 NUMBER_OF_MODES = 20
 """Terms of the reference series (the deflection converges as j^-4)."""

@@ -1,10 +1,10 @@
 """The beam deck against the paper's Table 3 (bridge modes of its shell model).
 
-Source: the paper's Table 3 as cleaned in ``shared/paper/TABLES.md`` and stored in
-``models/published/paper-table3.toml``: mode 1, bending, 3.307 Hz; mode 9, torsion, 18.16 Hz (the
-rows carrying a ``beam_mode``). The paper says its beam model matches the shell model's first
-bending mode closely and not the higher shell modes, so only these two are compared. The effect
-of the three rotary-inertia readings of Table 2 (none, rho I, the paper's Ir_y) is checked too.
+Source: the paper's Table 3 as stored in ``models/published/paper-table3.toml``: mode 1,
+bending, 3.307 Hz; mode 9, torsion, 18.16 Hz (the rows carrying a ``beam_mode``). The paper says
+its beam model matches the shell model's first bending mode closely and not the higher shell
+modes, so only these two are compared. The effect of the three rotary-inertia readings of Table 2
+(none, rho I, the paper's Ir_y) is checked too.
 """
 
 from __future__ import annotations
