@@ -9,8 +9,8 @@ apply.
 
 This module is what a third party writes to extend railbridge: parameter dataclasses declared
 with :func:`railbridge.parameters.quantity_field`, a :class:`railbridge.vehicles.VehicleType`
-subclass, and (in ``pyproject.toml``) the entry point that makes the command line and sweep workers see
-it::
+subclass, and (in ``pyproject.toml``) the entry point that makes the command line and sweep
+workers see it::
 
     [project.entry-points."railbridge.vehicle_types"]
     two_axle_wagon = "two_axle_wagon:TwoAxleWagon"
