@@ -24,7 +24,7 @@ __all__ = [
 
 def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
     """The DER estimate (decomposition of the excitation at resonance; ERRI D214, EN 1991-2
-    Annex E) of the peak mid-span acceleration of a simply supported span's first mode [m/s^2]:
+    Annex E) of the peak mid-span acceleration of a simply supported span's first mode [m/s^2]::
 
         a = 4 / (pi m) A(L / lambda) G(lambda),  lambda = V / n_0,
         A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
