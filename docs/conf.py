@@ -60,6 +60,7 @@ exclude_patterns = [
     "auto_gallery/*.md5",
     "auto_gallery/*.json",
     "auto_gallery/*.codeobj.json",
+    "sg_execution_times.rst",
     "**/sg_execution_times.rst",
 ]
 templates_path = ["_templates"]
@@ -107,4 +108,9 @@ html_theme_options = {
     "secondary_sidebar_items": ["page-toc"],
 }
 html_show_sourcelink = False
+# pages without children: no empty navigation column
+html_sidebars = {
+    page: []
+    for page in ("getting-started", "architecture", "performance", "changelog", "VERIFICATION")
+}
 html_context = {"default_mode": "light"}

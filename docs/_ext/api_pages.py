@@ -94,9 +94,7 @@ def write_pages(app: Sphinx) -> None:
     pages: dict[str, str] = {}
     for name, is_package in found:
         if is_package:
-            children = sorted(
-                n for n in names if n.rpartition(".")[0] == name and n != name
-            )
+            children = sorted(n for n in names if n.rpartition(".")[0] == name and n != name)
             pages[name] = _package_page(name, children)
         else:
             pages[name] = _module_page(name)

@@ -10,6 +10,7 @@ a file written but not described, or described but not written, fails the build.
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import time
@@ -37,18 +38,24 @@ COMMANDS = {
         "5",
     ],
 }
-"""The commands the pages show, by the folder each writes under ``docs/_generated/`` (the
+"""The commands the pages show, by the folder each writes under ``docs/_generated/results/`` (the
 check with four trains and a 5 km/h step, a few seconds, where the pages say what the full one
 adds)."""
 
 
 def run_commands(app: Sphinx) -> None:
-    """Run each of :data:`COMMANDS` into ``docs/_generated/<folder>`` (about 3-5 s each)."""
+    """Run each of :data:`COMMANDS` in ``docs/_generated/`` (about 4-8 s each)."""
+    generated = Path(app.srcdir) / "_generated"
+    generated.mkdir(exist_ok=True)
     for folder, arguments in COMMANDS.items():
-        output = Path(app.srcdir) / "_generated" / folder
+        # afresh: the check's store of finished trains would otherwise be read back
+        shutil.rmtree(generated / "results" / folder, ignore_errors=True)
         start = time.perf_counter()
-        command = [sys.executable, "-m", "railbridge.cli", *arguments, "--output", str(output)]
-        completed = subprocess.run(command, capture_output=True, text=True, check=False)
+        # run where the default output folder is results/<name>, as a user's would be
+        command = [sys.executable, "-m", "railbridge.cli", *arguments]
+        completed = subprocess.run(
+            command, capture_output=True, text=True, check=False, cwd=generated
+        )
         if completed.returncode != 0:
             logger.warning(
                 "railbridge %s failed (exit %d):\n%s",
@@ -58,7 +65,7 @@ def run_commands(app: Sphinx) -> None:
             )
             continue
         transcript = f"$ railbridge {' '.join(arguments)}\n{completed.stderr}{completed.stdout}"
-        (output.parent / f"{folder}.txt").write_text(transcript, encoding="utf-8")
+        (generated / f"{folder}.txt").write_text(transcript, encoding="utf-8")
         logger.info("railbridge %s: %.1f s", " ".join(arguments), time.perf_counter() - start)
 
 
@@ -86,11 +93,17 @@ class ResultsFolderDirective(SphinxDirective):
                 described[name.strip()] = text.strip()
         written = sorted(p.name for p in folder.iterdir()) if folder.is_dir() else []
         for name in sorted(set(written) - set(described)):
-            logger.warning("results folder: %s is written but not described", name,
-                           location=self.get_location())
+            logger.warning(
+                "results folder: %s is written but not described",
+                name,
+                location=self.get_location(),
+            )
         for name in sorted(set(described) - set(written)):
-            logger.warning("results folder: %s is described but not written", name,
-                           location=self.get_location())
+            logger.warning(
+                "results folder: %s is described but not written",
+                name,
+                location=self.get_location(),
+            )
         lines = [
             ".. list-table::",
             "   :header-rows: 1",

@@ -74,7 +74,7 @@ def _vehicle_kinds() -> dict[str, dict[str, Any]]:
         if not cls.__module__.startswith("railbridge."):
             continue  # a plug-in installed here documents itself
         kinds[f"vehicle:{name}"] = {
-            "title": f"Vehicle file, ``type = \"{name}\"``",
+            "title": f'Vehicle file, ``type = "{name}"``',
             "folder": "models/vehicles",
             "example": cls.example,
             "summary": _summary_of(cls),
@@ -417,7 +417,7 @@ class ParameterFileDirective(SphinxDirective):
 # --------------------------------------------------------------------------------------------
 
 MODES_FILE_TOP = {
-    "format": ('string, **required**', 'the format tag, ``"railbridge-modes-1"``'),
+    "format": ("string, **required**", 'the format tag, ``"railbridge-modes-1"``'),
     "meta": ("object", "``name`` and ``source``, as a parameter file's ``[meta]``"),
     "span_length_m": ("number [m], **required**", "the track is on the deck from 0 to it"),
     "stations_m": (

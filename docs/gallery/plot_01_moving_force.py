@@ -51,5 +51,7 @@ ax.legend()
 fig.tight_layout()
 
 peak, reference = deflection.min(), series.min()
-print(f"peak deflection: railbridge {1e3 * peak:.3f} mm, Frýba {1e3 * reference:.3f} mm, "
-      f"difference {abs(peak - reference) / abs(reference):.2%}")
+print(
+    f"peak deflection: railbridge {1e3 * peak:.3f} mm, Frýba {1e3 * reference:.3f} mm, "
+    f"difference {abs(peak - reference) / abs(reference):.2%}"
+)

@@ -26,15 +26,21 @@ x = np.array(bridge.geometry.node_positions)
 
 closed = {
     "vertical bending 1": bending_frequency(
-        1, span, material.elastic_modulus * section.vertical_bending_inertia,
+        1,
+        span,
+        material.elastic_modulus * section.vertical_bending_inertia,
         section.mass_per_length,
     ),
     "lateral bending 1": bending_frequency(
-        1, span, material.elastic_modulus * section.lateral_bending_inertia,
+        1,
+        span,
+        material.elastic_modulus * section.lateral_bending_inertia,
         section.mass_per_length,
     ),
     "torsion 1": torsional_frequency(
-        1, span, material.shear_modulus * section.torsion_constant,
+        1,
+        span,
+        material.shear_modulus * section.torsion_constant,
         section.torsional_mass_inertia,
     ),
 }

@@ -20,22 +20,27 @@ from railbridge.bridge.simple_span import SimpleSpan, simple_span_passage
 from railbridge.codes.simplified import der_acceleration
 from railbridge.loads.axle_trains import hslm_a_trains
 
-span = SimpleSpan(span_length=20.0, first_frequency=5.0, mass_per_length=15000.0,
-                  damping_ratio=0.01)
+span = SimpleSpan(
+    span_length=20.0, first_frequency=5.0, mass_per_length=15000.0, damping_ratio=0.01
+)
 speeds_kmh = np.arange(144.0, 421.0, 4.0)
 trains = hslm_a_trains()
 
 fig, ax = plt.subplots(figsize=(8, 4.5))
 for train in trains:
     peaks = [
-        np.max(np.abs(simple_span_passage(span, train, v / 3.6).acceleration))
-        for v in speeds_kmh
+        np.max(np.abs(simple_span_passage(span, train, v / 3.6).acceleration)) for v in speeds_kmh
     ]
     (line,) = ax.plot(speeds_kmh, peaks, lw=1, label=train.name)
     resonance = float(train.resonant_speeds(span.first_frequency, (1,))[0])
     if speeds_kmh[0] <= 3.6 * resonance <= speeds_kmh[-1]:
-        ax.plot(3.6 * resonance, der_acceleration(span, train, resonance), "o",
-                color=line.get_color(), ms=5)
+        ax.plot(
+            3.6 * resonance,
+            der_acceleration(span, train, resonance),
+            "o",
+            color=line.get_color(),
+            ms=5,
+        )
 ax.axhline(3.5, color="grey", ls="--", lw=0.8)
 ax.text(146, 3.6, "EN 1990 A2.4.4.2.1: 3.5 m/s² (ballasted track)", fontsize="small")
 ax.set_xlabel("speed [km/h]")

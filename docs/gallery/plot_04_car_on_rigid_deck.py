@@ -5,10 +5,10 @@ A car on the rigid deck over rail undulations
 The paper's 15-DOF car (Table 3's model, ``xia-passenger-car``) runs at 20 m/s over the rail
 undulations of its n = 5 case, n half waves over the 36 m span (λ = 2 L / n = 14.4 m), on a
 rigid deck, in Exudyn; its wheel forces are condensed into the five loads at its centre of
-gravity. The bounce force oscillates at the excitation frequency
-V / λ = n V / (2 L) = 1.39 Hz, near the car's bounce mode (1.334 Hz in Table 3). The
-notches of the file add the short impacts. These are the loads behind the paper's Figures 9 and 10 (``python
-scripts/contact_forces.py`` draws them for the whole train's passage).
+gravity. The bounce force oscillates at the excitation frequency V / λ = n V / (2 L) =
+1.39 Hz, near the car's bounce mode (1.334 Hz in Table 3); the notches of the file add the
+short impacts. These are the loads behind the paper's Figures 9 and 10 (``python
+scripts/contact_forces.py`` draws them over the whole train's passage).
 """
 
 import matplotlib.pyplot as plt
