@@ -108,6 +108,7 @@ html_theme_options = {
     "secondary_sidebar_items": ["page-toc"],
 }
 html_show_sourcelink = False
+html_copy_source = False
 # pages without children: no empty navigation column
 html_sidebars = {
     page: []
