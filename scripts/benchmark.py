@@ -29,7 +29,7 @@ that every process imports it as from an installation.
   ``modal_vs_fe_relative_difference`` per history (with the deck acceleration counted to 30 Hz);
 - ``full_run_s``: ``run_scenario`` of the paper's n = 5 scenario (eight cars and the bridge), and
   with the modal bridge, and (``full_run_imported_modes_s``) on the same deck as a modes file
-  (40 modes, :func:`railbridge.verification.imported_beam_bridge`);
+  (40 modes, :func:`railbridge.verification.imported.imported_beam_bridge`);
 - ``coupled_run_s`` and ``coupled_run_modal_bridge_s``: the same scenario with
   ``interaction = "coupled"`` (the cars on the deflecting deck, by iteration; its uncoupled
   passage included), and ``coupled_over_uncoupled`` (``_modal_bridge``) their ratios to the
@@ -90,7 +90,7 @@ from railbridge.scenario import load_scenario
 from railbridge.study import study_spec, sweep
 from railbridge.study.executors import default_processes
 from railbridge.vehicles import run_on_rigid_deck, run_train
-from railbridge.verification import imported_beam_bridge
+from railbridge.verification.imported import imported_beam_bridge
 
 LONG_SWEEP = 48
 """Scenarios of the longer sweep on all cores (``sweep.long_sweep_all_cores_per_minute``)."""

@@ -34,13 +34,21 @@ LAYERS: tuple[tuple[str, ...], ...] = (
         "loads.condensation",
         "track.spectra",
         "assessment.resonance",
+        "verification.oracles",
     ),
     # 1: parameter files; the shared Exudyn sequence
     ("parameters", "simulation"),
     # 2: the track's irregularities; trains of axle loads
     ("track", "loads.axle_trains"),
     # 3: the models: vehicles, the bridge, the loads moving on it, the simple span's estimates
-    ("vehicles", "bridge", "loads.moving_loads", "codes.simplified"),
+    # (the coupled car's oracle: the car's linear model as its input data)
+    (
+        "vehicles",
+        "bridge",
+        "loads.moving_loads",
+        "codes.simplified",
+        "verification.oracles.linear_car",
+    ),
     # 4: the load models; the scenario that ties the models together; the coupled models
     ("loads.load_models", "scenario", "interaction"),
     # 5: the assessment, the budget, the static checks under LM71
@@ -76,6 +84,17 @@ EXUDYN_MODULES = {
 
 MATPLOTLIB_MODULES = {"output.figures", "output.study_figures"}
 """The only modules that import matplotlib."""
+
+ORACLE_GROUND_FLOOR = {"errors", "constants", "arguments"}
+"""The railbridge modules every oracle of the verification manual may import."""
+ORACLE_IMPORTS = {
+    "verification.oracles.linear_car": {"vehicles.linear", "vehicles.assembly"},
+}
+"""Further railbridge modules an oracle may import: the coupled car's oracle takes the car's
+linear model (numpy, checked against the Exudyn car in the manual) and its static wheel loads as
+its input data; what it checks is the coupling to the deck."""
+ORACLE_LIBRARIES = {"numpy", "scipy"}
+"""The libraries beside Python's own that an oracle may import."""
 
 
 def _modules() -> dict[str, Path]:
@@ -236,3 +255,29 @@ def test_modules_import_names_from_where_they_are_defined():
 def test_the_layers_name_only_modules_that_exist():
     stale = [entry for members in LAYERS for entry in members if entry and entry not in MODULES]
     assert not stale, stale
+
+
+def test_the_oracles_import_only_the_ground_floor():
+    """An oracle of the verification manual is written apart from the code it checks: numpy,
+    scipy and the ground floor, and for each exception the modules :data:`ORACLE_IMPORTS` names."""
+    import sys
+
+    oracles = [name for name in MODULES if name.startswith("verification.oracles")]
+    assert "verification.oracles.modal_superposition" in oracles
+    edges = _edges()
+    beyond = {
+        name: sorted(edges[name] - ORACLE_GROUND_FLOOR - ORACLE_IMPORTS.get(name, set()))
+        for name in oracles
+    }
+    assert not any(beyond.values()), beyond
+    libraries = {
+        name: sorted(
+            top
+            for module, _, _ in _imports(name)
+            if _internal(module) is None
+            and (top := module.split(".")[0]) not in ORACLE_LIBRARIES | sys.stdlib_module_names
+        )
+        for name in oracles
+    }
+    assert not any(libraries.values()), libraries
+    assert set(ORACLE_IMPORTS) <= set(oracles)

@@ -73,7 +73,11 @@ def test_the_chain_runs_in_the_fe_model_beside_its_modes():
     # acceleration within 1 %; the bearings' reactions (and the shear at a bearing) differ more,
     # for the reason the manual states (CHAIN_RUN_KNOWN). Slow: the default suite checks the same
     # rows in the regenerated manual (tests/test_verification_manual.py)
-    from railbridge.verification import CHAIN_RUN_KNOWN, CHAIN_RUN_TOLERANCE, chain_run_checks
+    from railbridge.verification.imported_chain import (
+        CHAIN_RUN_KNOWN,
+        CHAIN_RUN_TOLERANCE,
+        chain_run_checks,
+    )
 
     checks = chain_run_checks()
     assert len(checks) == 15

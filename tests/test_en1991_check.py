@@ -3,9 +3,10 @@
 Oracles: the clause values by hand (Table 6.6, the speed range of 6.4.6.2, the branches of
 Figure 6.9); the check's passage on the paper's 36 m deck (its FE beam's modes, the static
 correction) against a modal superposition of the closed-form simply supported modes integrated
-exactly (:func:`railbridge.verification.exact_modal_superposition`, independent of the
-production path), mid-span displacement and acceleration within 0.5 % (issue 12's target); its
-static deflection against the point-load formula of Timoshenko and Gere.
+exactly (:func:`railbridge.verification.oracles.modal_superposition.
+exact_modal_superposition`, independent of the production path), mid-span displacement and
+acceleration within 0.5 % (issue 12's target); its static deflection against the point-load
+formula of Timoshenko and Gere.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ from railbridge.codes.en1991 import (
 )
 from railbridge.errors import ParameterError
 from railbridge.loads.axle_trains import hslm_a
-from railbridge.verification import en1991_checks, hslm_b_checks, short_span_bridge
+from railbridge.verification.dynamic_check import en1991_checks, hslm_b_checks, short_span_bridge
 
 TOLERANCE = 0.005
 """Issue 12: displacement and acceleration within 0.5 %."""

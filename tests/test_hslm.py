@@ -26,13 +26,13 @@ import pytest
 from railbridge.bridge.simple_span import SimpleSpan, point_load_deflection, simple_span_passage
 from railbridge.errors import ParameterError
 from railbridge.loads.axle_trains import HSLM_A, hslm_a, hslm_a_trains, hslm_resonant_speeds
-from railbridge.verification import (
+from railbridge.verification.oracles.hslm import (
     CALDINTAV_A1_HEAD,
     CALDINTAV_A1_TAIL,
     HSLM_LENGTHS,
     HSLM_WEIGHTS_KN,
-    exact_modal_superposition,
 )
+from railbridge.verification.oracles.modal_superposition import exact_modal_superposition
 
 PASSAGE_TOLERANCE = 0.005
 """The issue's 0.5 % on displacement and acceleration."""

@@ -6,7 +6,7 @@ quarter span, mid-span and the first bearing, every reaction, the influence line
 vertical force, lateral force and torque). The oracles are independent of the imported path:
 our FE passage in Exudyn (the beam's 438 DOFs, its Rayleigh damping), the coupled cars and
 closed-form modes in one ODE system by ``solve_ivp`` (:func:`railbridge.verification.
-coupled_vehicle_ode`), our beam's own EN 1991-2 sweep.
+oracles.linear_car.coupled_vehicle_ode`), our beam's own EN 1991-2 sweep.
 """
 
 from __future__ import annotations
@@ -25,12 +25,12 @@ from railbridge.bridge.imported import ImportedBridge
 from railbridge.errors import ParameterError, RailbridgeWarning
 from railbridge.quantities import TABLE4
 from railbridge.scenario import load_scenario
-from railbridge.verification import train_part_maxima
+from railbridge.verification.imported import train_part_maxima
 
 
 def write_deck(folder, bridge, **options):
     """Our beam as a bridge file naming its modes file (the manual's helper)."""
-    from railbridge.verification import imported_beam_bridge
+    from railbridge.verification.imported import imported_beam_bridge
 
     return imported_beam_bridge(folder, bridge, **options)
 
@@ -91,7 +91,10 @@ def test_the_coupled_interaction_on_imported_modes_against_the_independent_ode(t
     # two cars coupled to the deck given by its modes file, against the cars' linear model and
     # the beam's closed-form modes in one ODE system (the oracle of tests/
     # test_interaction_scenario.py): the same tolerances as our own beam there
-    from railbridge.verification import coupled_scenario, coupled_scenario_comparison
+    from railbridge.verification.coupled_scenario import (
+        coupled_scenario,
+        coupled_scenario_comparison,
+    )
 
     scenario = coupled_scenario(2, 20.0, "modal")
     path = write_deck(tmp_path, scenario.bridge, ratios=0.0, eccentricity=0.0)
@@ -241,7 +244,7 @@ def test_a_chain_of_simply_supported_decks_against_our_single_span_fe():
     # forces 18 m further back), with that span's Rayleigh damping (the chain's decks carry it
     # mode by mode); measured 0.18 % (moment), 0.40 % (bearings), 0.08 % (deflection) of the
     # peaks (the manual's checks)
-    from railbridge.verification import chain_checks
+    from railbridge.verification.imported_chain import chain_checks
 
     chain = load_bridge("chain-2x18m")
     assert chain.geometry.support_positions == (0.0, 18.0, 36.0)

@@ -108,7 +108,7 @@ def test_the_paper_scenario_on_the_opensees_modes_against_our_fe_passage(exporte
     from railbridge.bridge.damping import rayleigh_damping_ratio
     from railbridge.quantities import TABLE4
     from railbridge.scenario import load_scenario
-    from railbridge.verification import train_part_maxima
+    from railbridge.verification.imported import train_part_maxima
 
     bridge, model, _, path = exported
     document = json.loads(path.read_text())
@@ -222,7 +222,7 @@ def test_bad_modes_files_are_refused(tmp_path, change, message):
 def test_the_manuals_imported_mode_checks():
     # one imported mode under a moving force against the undamped modal equation's closed form
     # (1e-3 of its peak), and the paper's loads on our beam's modes file against the FE passage
-    from railbridge.verification import imported_mode_checks
+    from railbridge.verification.imported import imported_mode_checks
 
     checks = imported_mode_checks()
     assert len(checks) == 4
@@ -284,7 +284,7 @@ def test_the_opensees_example_deck_against_our_two_span_beam(tmp_path):
     from railbridge.bridge.damping import rayleigh_damping_ratio
     from railbridge.quantities import TABLE4
     from railbridge.scenario import load_scenario
-    from railbridge.verification import train_part_maxima
+    from railbridge.verification.imported import train_part_maxima
 
     example = Path(__file__).resolve().parent.parent / "examples" / "opensees_deck"
     spec = importlib.util.spec_from_file_location("export_deck", example / "export_deck.py")
@@ -333,7 +333,7 @@ def test_our_modes_files_influence_lines_hold_the_jump_at_a_section():
     # the verification manual's rows: the shear and torque lines of our beam's modes file against
     # the simply supported beam's statics, just after the bearing (the jump) and either side of
     # the mid-span section
-    from railbridge.verification import SHEAR_LINE_TOLERANCE, influence_line_checks
+    from railbridge.verification.imported import SHEAR_LINE_TOLERANCE, influence_line_checks
 
     checks = influence_line_checks()
     assert len(checks) == 5

@@ -23,7 +23,7 @@ from railbridge.bridge.simple_span import SimpleSpan
 from railbridge.constants import STANDARD_GRAVITY
 from railbridge.errors import ParameterError
 from railbridge.interaction.sprung_mass import MovingOscillator, sprung_mass_crossing
-from railbridge.verification import moving_mass_ode, sprung_mass_ode
+from railbridge.verification.oracles.sprung_mass import moving_mass_ode, sprung_mass_ode
 
 BEAM = SimpleSpan.from_stiffness(25.0, 2.87e9 * 2.9, 2303.0)
 VEHICLE = MovingOscillator(5750.0, 1595e3)
@@ -184,12 +184,12 @@ jumps with the deck's slope there)."""
 def test_the_paper_car_coupled_to_the_fe_beam_against_its_linear_model_on_closed_form_modes():
     # production: the 15-DOF car built in Exudyn, riding on the FE beam's vertical bending
     # modes to 130 Hz (six), coupled; oracle: the car's linear model in numpy on the closed-form
-    # modes of the same beam, by solve_ivp (railbridge.verification.coupled_vehicle_ode)
+    # modes of the same beam, by solve_ivp (verification.oracles.linear_car)
     from railbridge.bridge import beam_model, load_bridge
     from railbridge.interaction.crossing import coupled_crossing
     from railbridge.interaction.deck import beam_deck
     from railbridge.vehicles.registry import load_vehicle
-    from railbridge.verification import coupled_vehicle_ode
+    from railbridge.verification.oracles.linear_car import coupled_vehicle_ode
 
     bridge = load_bridge("box-girder-36m")
     car = load_vehicle("xia-passenger-car")
@@ -246,7 +246,7 @@ def test_a_train_coupled_every_car_on_the_deck_at_once():
     from railbridge.interaction.crossing import coupled_crossing
     from railbridge.interaction.deck import beam_deck
     from railbridge.vehicles.train import load_train
-    from railbridge.verification import coupled_vehicle_ode
+    from railbridge.verification.oracles.linear_car import coupled_vehicle_ode
 
     bridge = load_bridge("box-girder-36m")
     train = load_train("xia-emu-2x4")
@@ -278,7 +278,7 @@ def test_the_coupled_car_on_irregular_rails_against_its_linear_model():
     # its FE beam's modes, against its linear model on the closed-form modes by solve_ivp
     # (deflection and carbody acceleration 0.5 %, contact forces 2.5 % of their dynamic range
     # away from the inputs' kinks)
-    from railbridge.verification import coupled_irregular_checks
+    from railbridge.verification.interaction import coupled_irregular_checks
 
     checks = coupled_irregular_checks()
     assert len(checks) == 3
@@ -296,7 +296,7 @@ def test_the_coupled_cars_time_step_convergence():
     from railbridge.interaction.crossing import coupled_crossing
     from railbridge.interaction.deck import closed_form_deck
     from railbridge.vehicles.registry import load_vehicle
-    from railbridge.verification import coupled_vehicle_ode
+    from railbridge.verification.oracles.linear_car import coupled_vehicle_ode
 
     beam = paper_beam(load_bridge("box-girder-36m"))
     car = load_vehicle("xia-passenger-car")

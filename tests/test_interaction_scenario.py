@@ -4,11 +4,11 @@ The run iterates between the cars and the bridge
 (:func:`railbridge.interaction.iteration.couple_train`): the cars' rigid-deck runs in Exudyn plus
 their linear model's response to the deck's motion under their wheels, the bridge (FE or modal, in
 Exudyn or Newmark's recurrence) under their loads. The oracle is
-:func:`railbridge.verification.coupled_vehicle_ode`: the cars' linear model coupled to the
-closed-form modes of the same simply supported beam in one ODE system, integrated by ``solve_ivp``
-(DOP853, rtol 1e-8): no Exudyn, no iteration, no FE beam. For it the deck is undamped and the track
-on the deck's axis (the oracle has neither damping nor torsion), the rails smooth, g = 9.80665
-m/s^2.
+:func:`railbridge.verification.oracles.linear_car.coupled_vehicle_ode`: the cars' linear model
+coupled to the closed-form modes of the same simply supported beam in one ODE system, integrated
+by ``solve_ivp`` (DOP853, rtol 1e-8): no Exudyn, no iteration, no FE beam. For it the deck is
+undamped and the track on the deck's axis (the oracle has neither damping nor torsion), the rails
+smooth, g = 9.80665 m/s^2.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ SPEED = 20.0
 
 
 def scenario(cars: int = 2, speed: float = SPEED, bridge_model: str = "modal", **options):
-    from railbridge.verification import coupled_scenario
+    from railbridge.verification.coupled_scenario import coupled_scenario
 
     return coupled_scenario(cars, speed, bridge_model, **options)
 
@@ -38,10 +38,10 @@ def two_cars():
 
 @pytest.mark.parametrize("model", ["modal", "fe"])
 def test_the_coupled_scenario_against_the_independent_coupled_ode(two_cars, model):
-    # the manual's checks (railbridge.verification.coupled_scenario_comparison): deflection and
+    # the manual's checks (railbridge.verification.coupled_scenario): deflection and
     # carbody acceleration 0.5 %, the carbody's whole history too, contact forces 3 % of their
     # dynamic range 20 ms away from the wheels' entries and exits
-    from railbridge.verification import (
+    from railbridge.verification.coupled_scenario import (
         COUPLED_SCENARIO_CONTACT_TOLERANCE,
         coupled_scenario_comparison,
     )
@@ -200,7 +200,7 @@ def test_with_a_notch_the_iteration_meets_the_monolithic_exudyn_solution():
     # the manual's checks: the scenario's iteration against the monolithic Exudyn system, one
     # car over the paper's notch (deflection and carbody acceleration 0.5 %, the notched wheel's
     # extreme contact forces 2 % of their dynamic range)
-    from railbridge.verification import coupled_notch_checks
+    from railbridge.verification.interaction import coupled_notch_checks
 
     checks = coupled_notch_checks()
     assert len(checks) == 4

@@ -1,6 +1,6 @@
 """The static checks under Load Model 71 (:mod:`railbridge.codes.lm71`) against closed forms.
 
-Oracles, independent of the production path (in :mod:`railbridge.verification`, the manual's):
+Oracles, independent of the production path (in :mod:`railbridge.verification.oracles.lm71`):
 the simply supported Euler-Bernoulli beam's mid-span deflection influence line a (3 L^2 - 4 a^2)
 / (48 E I) and the torsion of a bar held against twist at both ends (a torque T at a turns x by
 T x (L - a) / (G J L) before it, T a (L - x) / (G J L) after it); LM71's worst arrangement found
@@ -20,8 +20,9 @@ from railbridge.errors import ParameterError
 def test_the_deflection_and_twist_under_lm71_against_the_closed_forms():
     # the manual's checks: the mid-span deflection (measured 1.2e-4), the twist over 3 m
     # (4.5e-4), the worst arrangement on a line of both signs (1.0e-3), against the closed-form
-    # influence lines and LM71 placed by brute force (railbridge.verification.lm71_brute_force)
-    from railbridge.verification import lm71_checks, phi3_written_out
+    # influence lines and LM71 placed by brute force (verification.oracles.lm71.lm71_brute_force)
+    from railbridge.verification.lm71 import lm71_checks
+    from railbridge.verification.oracles.lm71 import phi3_written_out
 
     checks, _ = lm71_checks()
     assert len(checks) == 4

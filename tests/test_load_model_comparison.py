@@ -18,7 +18,7 @@ import pytest
 from railbridge.analysis import run_scenario
 from railbridge.errors import ParameterError
 from railbridge.scenario import load_scenario
-from railbridge.verification import comparison_checks
+from railbridge.verification.second_methods import comparison_checks
 
 TOLERANCE = 0.005
 

@@ -25,7 +25,7 @@ from railbridge.bridge.sections import Readings
 from railbridge.codes.en1991 import en1991_determinant_length
 from railbridge.errors import ParameterError
 from railbridge.loads.moving_loads import MovingLoads
-from railbridge.verification import three_moment_reactions
+from railbridge.verification.oracles.continuous_beam import three_moment_reactions
 
 CLAMPED_PINNED = 3.926602312
 """lambda L of the first mode of a clamped-pinned beam (Blevins, table 8-1) [-]."""

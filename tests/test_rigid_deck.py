@@ -16,13 +16,13 @@ import pytest
 from railbridge.loads.condensation import condense, expand_resultant
 from railbridge.track.irregularities import IrregularitySet, load_irregularities
 from railbridge.vehicles import RunOptions, run_on_rigid_deck
-from railbridge.verification import (
-    fitted_phasor,
+from railbridge.verification.car_response import (
     harmonic_rails,
-    response_loads,
     slowest_decay_time,
     steady_state_against_response,
 )
+from railbridge.verification.oracles.linear_car import response_loads
+from railbridge.verification.oracles.phasor import fitted_phasor
 
 FREQUENCY_RESPONSE_TOLERANCE = 0.01
 """The issue's target: steady-state amplitude and phase within 1 % of the frequency response."""

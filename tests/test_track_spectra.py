@@ -2,7 +2,7 @@
 
 The oracles: the spectra's formulas and tables as published (Hamid and Yang 1981 / Garg and
 Dukkipati 1984 for the FRA classes, Zhai 2020 for the German spectra), written out again in
-:mod:`railbridge.verification` (the manual's checks) apart from the code and integrated by
+:mod:`railbridge.verification.oracles.spectra` (the manual's) apart from the code and integrated by
 ``scipy.integrate.quad`` on Omega (the code integrates on log Omega and samples by
 inverse FFT); Welch's PSD estimate of a long sample (``scipy.signal.welch``) per octave band;
 the rails' composition identities; the same seed, the same sample.
@@ -30,19 +30,19 @@ BAND = (1.0, 150.0)
 
 
 def published_fra(track_class, component, omega):
-    from railbridge.verification import published_fra as published
+    from railbridge.verification.oracles.spectra import published_fra as published
 
     return published(track_class, component, omega)
 
 
 def published_german_low(component, omega):
-    from railbridge.verification import published_german
+    from railbridge.verification.oracles.spectra import published_german
 
     return published_german("low", component, omega)
 
 
 def quadrature(density, band=BAND):
-    from railbridge.verification import band_quadrature
+    from railbridge.verification.oracles.spectra import band_quadrature
 
     return band_quadrature(density, band)
 

@@ -14,7 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from railbridge.verification import CHAIN_RUN_KNOWN, QUASI_STATIC_KNOWN, SECTIONS
+from railbridge.verification.imported_chain import CHAIN_RUN_KNOWN
+from railbridge.verification.quasi_static import QUASI_STATIC_KNOWN
+from railbridge.verification.registry import SECTIONS
 
 ROOT = Path(__file__).resolve().parent.parent
 ROW = re.compile(r"^\| (?P<name>[^|]+) \|.*\| (?P<status>pass|known difference|\*\*FAIL\*\*) \|$")
