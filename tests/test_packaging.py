@@ -79,14 +79,7 @@ OUTSIDE_CITATIONS = re.compile(
 )
 """A citation a reader outside the repository cannot open."""
 
-AWAITING_CLEAN_UP = (
-    # Rewritten in parallel by others while the citations were mended: the lead mends these after
-    # the merges (the replacements are listed in the report of the branch "cite"), then empties
-    # this list. Nothing may be added to it.
-    "railbridge/verification.py",  # its tolerances and two sources
-    "railbridge/verification/",  # the same module, if split into a package by then
-    "docs/VERIFICATION.md",  # written by railbridge/verification.py: the same citations
-)
+AWAITING_CLEAN_UP: tuple[str, ...] = ()
 """Files (or folders, ending in "/") still waiting for their citations to be mended."""
 
 
