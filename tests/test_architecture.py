@@ -2,7 +2,7 @@
 for another module's private names; Exudyn and matplotlib stay in their rooms.
 
 The oracle is the source itself, read with :mod:`ast` (every ``import``, those inside functions
-too), against the layers drawn in the README's architecture section.
+too), against the layers drawn in the documentation's architecture page (docs/architecture.md).
 """
 
 from __future__ import annotations

@@ -1,6 +1,7 @@
 """Condensation of a vehicle's wheel-rail contact forces into five loads (pure numpy).
 
-Sign convention (also in the README): global axes, x forward along the track, y to the left, z up.
+Sign convention (also in the documentation, Theory: conventions): global axes, x forward along
+the track, y to the left, z up.
 The condensed loads are the resultant of the forces the **wheels exert on the rails** (minus the
 rail's force on the wheels), reduced to a reference point, by default the vehicle's centre of
 gravity:
