@@ -5,7 +5,13 @@ Every failure raises one of these; nothing returns a status code.
 
 from __future__ import annotations
 
-__all__ = ["ParameterError", "RailbridgeError", "RailbridgeWarning", "SimulationError"]
+__all__ = [
+    "ParameterError",
+    "RailbridgeError",
+    "RailbridgeWarning",
+    "SimulationError",
+    "UnusedParameterWarning",
+]
 
 
 class RailbridgeError(Exception):
@@ -25,3 +31,9 @@ class SimulationError(RailbridgeError, RuntimeError):
 
 class RailbridgeWarning(UserWarning):
     """A modelling caveat: a time step too coarse for a notch, a speed near resonance, ..."""
+
+
+class UnusedParameterWarning(RailbridgeWarning):
+    """A parameter file gives a key that has no effect where it stands (a Rayleigh damping's
+    frequencies when it is fitted to the beam's modes, say): the message names the file, the
+    table, the key and why it is unused."""

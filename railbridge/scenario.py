@@ -29,15 +29,24 @@ from typing import Any
 
 from .arguments import suggest
 from .bridge.files import load_bridge
+from .bridge.imported import ImportedBridge
 from .bridge.modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS
 from .bridge.parameters import Bridge
 from .codes.en1990 import TRACK_FORMS, en1990_comfort_levels
 from .codes.impact import IMPACT_CODES
+from .constants import STANDARD_GRAVITY
 from .errors import ParameterError
 from .loads.load_models import LOAD_MODELS
 from .loads.moving_loads import LOAD_SCHEMES
 from .parameters.catalogue import published_part, read_toml, resolve, resolve_reference
-from .parameters.schema import Meta, Parameters, build_table, choice_field, quantity_field
+from .parameters.schema import (
+    Meta,
+    Parameters,
+    build_table,
+    choice_field,
+    quantity_field,
+    warn_unused,
+)
 from .track.irregularities import IrregularitySet, load_irregularities
 from .vehicles.rigid_deck import check_notch_wheels
 from .vehicles.run_options import RunOptions
@@ -87,11 +96,14 @@ class Conditions(Parameters):
     speed : float
         Train speed [m/s].
     gravity : float
-        Gravitational acceleration [m/s^2] (deck self-weight and the cars' weights).
+        Gravitational acceleration [m/s^2] (deck self-weight and the cars' weights); by default
+        the standard gravity, 9.80665 m/s^2.
     """
 
     speed: float = quantity_field("m/s", bounds=(1e-3, 200.0), usual=(1.0, 120.0))
-    gravity: float = quantity_field("m/s^2", "non_negative", bounds=(0.0, 30.0), usual=(9.7, 10.0))
+    gravity: float = quantity_field(
+        "m/s^2", "non_negative", default=STANDARD_GRAVITY, bounds=(0.0, 30.0), usual=(9.7, 10.0)
+    )
 
 
 @dataclass(frozen=True, slots=True)
@@ -291,7 +303,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
             f"{names.train!r}: {error}"
         ) from error
     check_interaction(values["passage"], values["vehicle_run"], where=str(path))
-    return Scenario(
+    scenario = Scenario(
         meta=values["meta"],
         names=names,
         conditions=values["conditions"],
@@ -303,3 +315,69 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
         irregularities=irregularities,
         path=path,
     )
+    for (table, key), reason in unused_options(scenario, document).items():
+        warn_unused(path, table, key, document[table][key], "", reason)
+    return scenario
+
+
+PASSAGE_ON_MODES = ("bridge_model", "cutoff_frequency", "modal_integrator", "load_scheme")
+"""The ``[passage]`` keys a deck of imported modes does without: it runs on its file's modes, the
+loads read linearly between its stations, with Newmark's recurrence."""
+
+PASSAGE_ON_CHAIN = ("cutoff_frequency", "modal_integrator")
+"""The ``[passage]`` keys a chain of beam decks does without: it runs on each deck's beam or on
+the decks' merged modes, not on one beam's modes below a cut-off."""
+
+
+def unused_options(scenario: Scenario, document: dict[str, Any]) -> dict[tuple[str, str], str]:
+    """The keys a scenario file gives that have no effect with its models, each with why.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario loaded from ``document``.
+    document : dict
+        The scenario file's tables.
+
+    Returns
+    -------
+    dict of (table, key) to str
+        ``("vehicle_run", "stepping")``: the reason; empty when every key given is used.
+    """
+    given = {name: set(document.get(name, {})) for name in OPTIONAL_TABLES}
+    run, irregularities = scenario.vehicle_run, scenario.irregularities
+    unused: dict[tuple[str, str], str] = {}
+    if "stepping" in given["vehicle_run"] and not irregularities.notches:
+        unused["vehicle_run", "stepping"] = (
+            f"the irregularities {scenario.names.irregularities!r} have no notch: variable and "
+            "fixed stepping are the same run"
+        )
+    tabulated = (
+        "the preloaded reading (gravity_stiffness = true)"
+        if run.gravity_stiffness
+        else "random tracks and measured profiles"
+        if irregularities.tabulated
+        else None
+    )
+    if "rail_input" in given["vehicle_run"] and tabulated is not None:
+        unused["vehicle_run", "rail_input"] = f"the rail input is always tabulated with {tabulated}"
+    if "wheels" in given["vehicle_run"] and (tabulated is not None or run.rail_input == "table"):
+        cause = tabulated or "rail_input = 'table'"
+        unused["vehicle_run", "wheels"] = (
+            f"with a tabulated rail input ({cause}) the wheels are always point nodes held on "
+            "the rails"
+        )
+    bridge = scenario.bridge
+    if isinstance(bridge, ImportedBridge):
+        keys, why = (
+            (
+                PASSAGE_ON_CHAIN,
+                "a chain of beam decks runs on each deck's beam or on their merged modes",
+            )
+            if bridge.chain_decks
+            else (PASSAGE_ON_MODES, "a deck of imported modes runs on its file's modes")
+        )
+        for key in keys:
+            if key in given["passage"]:
+                unused["passage", key] = f"{why} ({scenario.names.bridge!r})"
+    return unused

@@ -212,8 +212,11 @@ def test_the_commands_on_a_scenario_and_a_study_naming_an_imported_deck(tmp_path
 
     write_deck(tmp_path, load_bridge("box-girder-36m"), modes=20)
     base = (load_scenario("paper-n5").path).read_text(encoding="utf-8")
-    text = base.replace('bridge = "box-girder-36m"', 'bridge = "deck.toml"').replace(
-        'reference = "paper-table4 n5"\n', ""
+    # (a deck of imported modes has no load scheme: the key would be given but unused)
+    text = (
+        base.replace('bridge = "box-girder-36m"', 'bridge = "deck.toml"')
+        .replace('reference = "paper-table4 n5"\n', "")
+        .replace('load_scheme = "consistent"\n', "")
     )
     (tmp_path / "scenario.toml").write_text(text, encoding="utf-8")
     output = tmp_path / "out"

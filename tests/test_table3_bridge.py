@@ -9,6 +9,8 @@ of the three rotary-inertia readings of Table 2 (none, rho I, the paper's Ir_y) 
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -33,6 +35,10 @@ EIGENSOLVER_TOLERANCE = 1e-8
 NUMBER_OF_MODES = 12
 """Holds the first vertical bending and the first torsion mode in every reading [-]."""
 
+PAPER_BENDING_MASS_INERTIA = 1134090.97
+"""The paper's Ir_y, Table 2 [kg m^2/m]: the bridge file leaves it out (no run uses it), the
+"table" reading takes it."""
+
 
 @pytest.fixture(scope="module")
 def table3():
@@ -43,8 +49,12 @@ def table3():
 
 @pytest.fixture(scope="module")
 def modes_by_reading(bridge):
+    section = dataclasses.replace(bridge.section, bending_mass_inertia=PAPER_BENDING_MASS_INERTIA)
+    with_table = dataclasses.replace(bridge, section=section)
     return {
-        reading: exudyn_beam_modes(bridge, NUMBER_OF_MODES, rotary_inertia=reading)
+        reading: exudyn_beam_modes(
+            with_table if reading == "table" else bridge, NUMBER_OF_MODES, rotary_inertia=reading
+        )
         for reading in ("none", "section", "table")
     }
 

@@ -308,11 +308,22 @@ class BeamModel:
             The deck (material, section, geometry, supports).
         rotary_inertia : {"none", "section", "table"}
             Bending rotary-inertia reading, see :func:`element_matrices`.
+
+        Raises
+        ------
+        ParameterError
+            For ``"table"`` on a section without ``bending_mass_inertia``.
         """
         if not isinstance(bridge, Bridge):
             raise ParameterError(f"bridge must be a railbridge Bridge, got {type(bridge).__name__}")
         choice("rotary_inertia", rotary_inertia, ROTARY_INERTIA_READINGS)
         section, geometry = bridge.section, bridge.geometry
+        if rotary_inertia == "table" and section.bending_mass_inertia is None:
+            raise ParameterError(
+                f"rotary_inertia = 'table' needs the section's bending_mass_inertia [kg m^2/m] "
+                f"(the paper's Ir_y; [section] bending_mass_inertia of a bridge file), which "
+                f"{bridge.meta.name!r} does not give"
+            )
         positions = np.array(geometry.node_positions)
         lengths = np.diff(positions)
         # one pair of matrices per distinct element length (one for a single span)
@@ -328,7 +339,7 @@ class BeamModel:
                 torsion_constant=section.torsion_constant,
                 mass_per_length=section.mass_per_length,
                 torsional_mass_inertia=section.torsional_mass_inertia,
-                bending_mass_inertia=section.bending_mass_inertia,
+                bending_mass_inertia=section.bending_mass_inertia or 0.0,
                 rotary_inertia=rotary_inertia,
             )
         number_of_elements = geometry.number_of_elements

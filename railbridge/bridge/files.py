@@ -26,7 +26,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..parameters.catalogue import read_toml, resolve
-from ..parameters.schema import Meta, Parameters, build_table, quantity_field
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field, warn_unused
 from .chain import CHAIN_SECTIONS
 from .imported import (
     ImportedBridge,
@@ -64,7 +64,8 @@ class ChainSource(Parameters):
         Each deck's bridge file, in the direction of travel (paths relative to this file, or
         catalogue names): a simply supported beam or a modes bridge file.
     modes_per_deck : int
-        The lowest modes of each beam deck kept [-] (a modes file's decks keep theirs).
+        The lowest modes of each beam deck kept [-] (a modes file's decks keep theirs); 40 by
+        default.
     damping_ratio : float or None
         One damping ratio for every mode [-]; None: each beam deck's own Rayleigh damping at
         each of its modes' frequencies, each modes deck's own ratios.
@@ -167,6 +168,15 @@ def _load_chain(path: Path, document: dict[str, Any]) -> ImportedBridge:
             decks.append(load_bridge(reference))
         except ParameterError as error:
             raise ParameterError(f"{path}: [chain] decks[{k}] = {name!r}: {error}") from error
+    if "modes_per_deck" in document["chain"] and not any(isinstance(d, Bridge) for d in decks):
+        warn_unused(
+            path,
+            "chain",
+            "modes_per_deck",
+            document["chain"]["modes_per_deck"],
+            "-",
+            "every deck is a modes bridge file, which keeps its own modes",
+        )
     eccentricities = {float(deck.geometry.track_eccentricity) for deck in decks}
     if isinstance(raw_geometry, dict) and "track_eccentricity" in raw_geometry:
         eccentricity = geometry.track_eccentricity

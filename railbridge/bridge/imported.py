@@ -47,6 +47,7 @@ from __future__ import annotations
 import functools
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
 from dataclasses import replace as dataclasses_replace
 from pathlib import Path
@@ -55,7 +56,7 @@ from typing import Any
 import numpy as np
 
 from ..arguments import suggest
-from ..errors import ParameterError
+from ..errors import ParameterError, UnusedParameterWarning
 from ..io import write_json
 from ..parameters.schema import Meta, Parameters, build_table, quantity_field
 
@@ -522,7 +523,8 @@ class ImportedGeometry(Parameters):
     continuous : bool
         With several spans: a deck continuous over its piers (the default), or separate simply
         supported decks (a chain: :func:`railbridge.bridge.files.chain_bridge` sets it), for
-        EN 1991-2's determinant length (Table 6.2) and Figure 6.9's branch.
+        EN 1991-2's determinant length (Table 6.2) and Figure 6.9's branch. Not used with one
+        span.
     """
 
     track_eccentricity: float = quantity_field(
@@ -538,6 +540,11 @@ class ImportedGeometry(Parameters):
                 "ImportedGeometry.supports must be at least two strictly increasing positions "
                 f"[m], got {list(self.supports)}"
             )
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "continuous" in given and len(self.supports) <= 2:
+            return {"continuous": "the deck has one span (supports at its two ends only)"}
+        return {}
 
     @property
     def support_positions(self) -> tuple[float, ...]:
@@ -652,6 +659,12 @@ def load_imported_bridge(path: Path, document: dict[str, Any]) -> ImportedBridge
         Naming the file, the table and the key: an unknown table or key, a modes file that is
         missing or bad (:func:`load_modes`), no damping anywhere, a span that disagrees with
         the file's, supports off the deck.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For the modes file's per-mode damping ratios when ``[modes] damping_ratio`` sets them
+        all, and ``[geometry] continuous`` on one span.
     """
     import hashlib
 
@@ -688,6 +701,13 @@ def load_imported_bridge(path: Path, document: dict[str, Any]) -> ImportedBridge
         raise ParameterError(
             f"{path}: [modes] damping_ratio is not given and the modes file {file.name!r} gives "
             "no damping_ratio per mode: give one of them [-]"
+        )
+    if source.damping_ratio is not None and deck.damping_ratios is not None:
+        warnings.warn(
+            f"{file}: every mode's damping_ratio is given but unused: {path} [modes] "
+            f"damping_ratio = {source.damping_ratio!r} applies to every mode",
+            UnusedParameterWarning,
+            stacklevel=2,
         )
     return ImportedBridge(
         meta=meta,

@@ -4,19 +4,36 @@
 class below; :func:`load_beam` reads it into a frozen :class:`Bridge` (any bridge file, a beam, a
 deck of imported modes or a chain of decks: :func:`railbridge.bridge.files.load_bridge`). SI
 units.
+
+A file needs only what the physics needs: ``[meta] name``, ``[material]``, ``[section]``
+(without ``bending_mass_inertia``), ``[geometry] span_length`` and ``[damping] damping_ratio``.
+The rest has defaults: one simply supported span on the bearings of :class:`Supports`, the
+track on the deck's axis, elements of :data:`DEFAULT_ELEMENT_LENGTH`, Rayleigh damping at the
+beam's modes 1 and 5. A key given where it has no effect gives an
+:class:`~railbridge.errors.UnusedParameterWarning`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..arguments import choice as check_choice
 from ..errors import ParameterError
 from ..parameters.catalogue import read_toml
-from ..parameters.schema import Meta, Parameters, build_document, choice_field, quantity_field
+from ..parameters.schema import (
+    Meta,
+    Parameters,
+    build_document,
+    choice_field,
+    quantity_field,
+    warn_unused,
+)
 
 __all__ = [
+    "DEFAULT_ELEMENTS_PER_SPAN",
+    "DEFAULT_ELEMENT_LENGTH",
     "DOF_NAMES",
     "Bridge",
     "BridgeDamping",
@@ -72,9 +89,11 @@ class BridgeSection(Parameters):
         Mass per unit length m [kg/m].
     torsional_mass_inertia : float
         Polar mass moment of inertia per length, for torsion, the paper's Ir_x [kg m^2/m].
-    bending_mass_inertia : float
+    bending_mass_inertia : float, optional
         Mass moment of inertia per length about the lateral axis, the paper's Ir_y [kg m^2/m].
-        Not used by the Euler-Bernoulli beam by default: see :class:`railbridge.bridge.BeamModel`.
+        Used only by the rotary-inertia reading ``"table"`` (``railbridge modes
+        --rotary-inertia table``, :meth:`railbridge.bridge.beam.BeamModel.from_bridge`); every
+        run and check assembles the Euler-Bernoulli beam without it. Not given by default.
     """
 
     area: float = quantity_field("m^2", bounds=(1e-4, 1e3), usual=(0.01, 100.0))
@@ -85,7 +104,18 @@ class BridgeSection(Parameters):
     torsional_mass_inertia: float = quantity_field(
         "kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8)
     )
-    bending_mass_inertia: float = quantity_field("kg m^2/m", bounds=(1e-3, 1e10), usual=(1.0, 1e8))
+    bending_mass_inertia: float | None = quantity_field(
+        "kg m^2/m", default=None, bounds=(1e-3, 1e10), usual=(1.0, 1e8)
+    )
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "bending_mass_inertia" not in given:
+            return {}
+        return {
+            "bending_mass_inertia": "the deck is assembled as an Euler-Bernoulli beam without "
+            "bending rotary inertia in every run and check; only the rotary-inertia reading "
+            "'table' uses it (railbridge modes --rotary-inertia table)"
+        }
 
     @property
     def density(self) -> float:
@@ -100,6 +130,16 @@ decimals."""
 MINIMUM_ELEMENTS_PER_SPAN = 2
 """Elements each span needs at least [-] (a node at its middle)."""
 
+DEFAULT_ELEMENT_LENGTH = 0.5
+"""Longest element of a deck whose file gives no ``number_of_elements`` [m]: the paper's beam
+model's (72 elements on its 36 m span)."""
+
+DEFAULT_ELEMENTS_PER_SPAN = 12
+"""Fewest elements on the shortest span of a deck whose file gives no ``number_of_elements``
+[-]: four on each half wave of the third bending mode, the highest mode EN 1990 A2.4.4.2.1's
+counting frequency always takes in (max(30 Hz, 1.5 n_0, n_3)); its frequency is then within
+0.1 % of the exact beam's (``tests/test_parameter_files_start_easy.py``)."""
+
 
 @dataclass(frozen=True, slots=True)
 class BridgeGeometry(Parameters):
@@ -110,26 +150,35 @@ class BridgeGeometry(Parameters):
     span_length : float
         Length of the deck between its end bearings L [m]: the span of a simply supported deck,
         the sum of the spans of a continuous one.
-    number_of_elements : int
+    number_of_elements : int, optional
         Number of beam elements along the deck [-], shared among the spans in proportion to their
-        lengths (the largest remainders rounded up), so that every support is a node.
+        lengths (the largest remainders rounded up), so that every support is a node. Not given:
+        elements of at most 0.5 m (:data:`DEFAULT_ELEMENT_LENGTH`, the paper's beam) and at
+        least 12 on the shortest span (:data:`DEFAULT_ELEMENTS_PER_SPAN`).
     track_eccentricity : float
-        Lateral distance of the track axis from the deck axis, positive to the left (+y) [m].
+        Lateral distance of the track axis from the deck axis, positive to the left (+y) [m];
+        0 by default (the track on the deck's axis).
     spans : tuple of float, optional
         The spans of a beam continuous over intermediate supports, from the start [m]; their
-        sum must be ``span_length``. None (the default): one span.
+        sum must be ``span_length``. Not given: one span.
     """
 
     span_length: float = quantity_field("m", bounds=(1.0, 2000.0), usual=(5.0, 300.0))
-    number_of_elements: int = quantity_field("-", bounds=(1, 20000), usual=(4, 2000))
+    number_of_elements: int | None = quantity_field(
+        "-", default=None, bounds=(1, 20000), usual=(4, 2000)
+    )
     track_eccentricity: float = quantity_field(
-        "m", "any", bounds=(-50.0, 50.0), usual=(-10.0, 10.0)
+        "m", "any", default=0.0, bounds=(-50.0, 50.0), usual=(-10.0, 10.0)
     )
     spans: tuple[float, ...] | None = quantity_field(
         "m", default=None, bounds=(1.0, 2000.0), usual=(5.0, 300.0)
     )
 
     def _check(self) -> None:
+        if self.spans is not None and len(self.spans) < 1:
+            raise ParameterError("BridgeGeometry.spans must list at least one span [m], got []")
+        if self.number_of_elements is None:
+            object.__setattr__(self, "number_of_elements", default_number_of_elements(self))
         if not isinstance(self.number_of_elements, int):
             raise ParameterError(
                 "BridgeGeometry.number_of_elements must be an integer [-], "
@@ -137,8 +186,6 @@ class BridgeGeometry(Parameters):
             )
         if self.spans is None:
             return
-        if len(self.spans) < 1:
-            raise ParameterError("BridgeGeometry.spans must list at least one span [m], got []")
         total = sum(self.spans)
         if abs(total - self.span_length) > SPAN_SUM_TOLERANCE * self.span_length:
             raise ParameterError(
@@ -210,17 +257,33 @@ class BridgeGeometry(Parameters):
         return self.number_of_elements + 1
 
 
+def default_number_of_elements(geometry: BridgeGeometry) -> int:
+    """The number of elements of a deck whose file gives none [-]: elements of at most
+    :data:`DEFAULT_ELEMENT_LENGTH` and at least :data:`DEFAULT_ELEMENTS_PER_SPAN` on the shortest
+    span (shared in proportion to the spans, so every span has at least that many)."""
+    length = float(geometry.span_length)
+    shortest = min(geometry.span_lengths)
+    # round() first: 36 / 0.5 is 72, not 72.000...01
+    by_length = math.ceil(round(length / DEFAULT_ELEMENT_LENGTH, 9))
+    by_span = math.ceil(round(DEFAULT_ELEMENTS_PER_SPAN * length / shortest, 9))
+    return max(by_length, by_span)
+
+
 @dataclass(frozen=True, slots=True)
 class Supports(Parameters):
     """Bearings: the nodal degrees of freedom held at the first and the last node, and at the
     intermediate supports of a continuous deck.
 
+    The defaults are a simply supported deck (``models/bridges/box-girder-36m.toml``'s bearings):
+    pinned at the start, sliding longitudinally at the end, the twist held at both, the bending
+    rotations free.
+
     Parameters
     ----------
     start : tuple of str
-        DOFs held at node 1, from ``ux uy uz rx ry rz``.
+        DOFs held at node 1, from ``ux uy uz rx ry rz``; by default ``ux uy uz rx``.
     end : tuple of str
-        DOFs held at the last node.
+        DOFs held at the last node; by default ``uy uz rx``.
     intermediate : tuple of str
         DOFs held at each intermediate support (``geometry.spans``), the deck's reactions named
         ``"pier 1 uz"``, ... from the start; by default vertical, lateral and twist, free
@@ -265,22 +328,35 @@ class BridgeDamping(Parameters):
     ----------
     damping_ratio : float
         Modal damping ratio zeta at the two reference frequencies [-].
-    frequencies : tuple of float
+    frequencies : tuple of float, optional
         The two reference frequencies [Hz] (the paper's 3.307 and 16.30 Hz, its modes 1 and 5),
         used when ``reference = "frequencies"``.
     modes : tuple of int
-        The two mode numbers (1-based) of our own beam model, used when ``reference = "modes"``.
-    reference : {"frequencies", "modes"}
-        Which of the two the Rayleigh coefficients are fitted to.
+        The two mode numbers (1-based) of our own beam model, used when ``reference = "modes"``;
+        by default 1 and 5 (``railbridge modes --bridge FILE`` lists them).
+    reference : {"frequencies", "modes"}, optional
+        Which of the two the Rayleigh coefficients are fitted to; by default ``"frequencies"``
+        when they are given, else ``"modes"``.
     """
 
     damping_ratio: float = quantity_field("-", "fraction", usual=(0.002, 0.1))
-    frequencies: tuple[float, ...] = quantity_field("Hz", bounds=(1e-3, 1e4), usual=(0.1, 1000.0))
+    frequencies: tuple[float, ...] | None = quantity_field(
+        "Hz", default=None, bounds=(1e-3, 1e4), usual=(0.1, 1000.0)
+    )
     modes: tuple[int, ...] = quantity_field("-", default=(1, 5), bounds=(1, 1000))
-    reference: str = choice_field(("frequencies", "modes"), default="frequencies")
+    reference: str | None = choice_field(("frequencies", "modes"), default=None)
 
     def _check(self) -> None:
-        if len(self.frequencies) != 2 or self.frequencies[0] == self.frequencies[1]:
+        if self.reference is None:
+            chosen = "modes" if self.frequencies is None else "frequencies"
+            object.__setattr__(self, "reference", chosen)
+        if self.frequencies is None:
+            if self.reference == "frequencies":
+                raise ParameterError(
+                    "BridgeDamping.frequencies must be given with reference = 'frequencies': "
+                    "the two frequencies [Hz] the damping ratio is fitted at"
+                )
+        elif len(self.frequencies) != 2 or self.frequencies[0] == self.frequencies[1]:
             raise ParameterError(
                 f"BridgeDamping.frequencies must be two different frequencies [Hz], "
                 f"got {self.frequencies!r}"
@@ -289,6 +365,19 @@ class BridgeDamping(Parameters):
             raise ParameterError(
                 f"BridgeDamping.modes must be two mode numbers [-], got {self.modes!r}"
             )
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if self.reference == "modes" and "frequencies" in given:
+            return {
+                "frequencies": "reference = 'modes' fits the Rayleigh damping at the beam's modes "
+                f"{list(self.modes)} (the frequencies are used with reference = 'frequencies')"
+            }
+        if self.reference == "frequencies" and "modes" in given:
+            return {
+                "modes": "reference = 'frequencies' fits the Rayleigh damping at the frequencies "
+                f"{list(self.frequencies or ())} Hz (the modes are used with reference = 'modes')"
+            }
+        return {}
 
 
 @dataclass(frozen=True, slots=True)
@@ -303,6 +392,7 @@ class Bridge:
     section : BridgeSection
     geometry : BridgeGeometry
     supports : Supports
+        The bearings; by default those of a simply supported deck.
     damping : BridgeDamping
     """
 
@@ -310,11 +400,31 @@ class Bridge:
     material: Material
     section: BridgeSection
     geometry: BridgeGeometry
-    supports: Supports
+    supports: Supports = field(default_factory=Supports, kw_only=True)
     damping: BridgeDamping
 
 
 def load_beam(path: Path, document: dict | None = None) -> Bridge:
     """A beam bridge file (its TOML document when already read); any bridge file:
-    :func:`railbridge.bridge.files.load_bridge`."""
-    return build_document(Bridge, read_toml(path) if document is None else document, path)
+    :func:`railbridge.bridge.files.load_bridge`.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a key given without effect: ``[section] bending_mass_inertia``, the ``[damping]``
+        frequencies or modes that ``reference`` leaves aside, ``[supports] intermediate`` on
+        one span.
+    """
+    document = read_toml(path) if document is None else document
+    bridge = build_document(Bridge, document, path)
+    supports = document.get("supports", {})
+    if "intermediate" in supports and bridge.geometry.number_of_spans == 1:
+        warn_unused(
+            path,
+            "supports",
+            "intermediate",
+            supports["intermediate"],
+            "",
+            "the deck has one span (no [geometry] spans), so no intermediate support",
+        )
+    return bridge

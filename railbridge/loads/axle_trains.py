@@ -36,7 +36,7 @@ import numpy as np
 from ..arguments import integer, number
 from ..errors import ParameterError
 from ..parameters.catalogue import read_toml, resolve
-from ..parameters.schema import Meta, Parameters, build_table, quantity_field
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field, warn_unused
 
 __all__ = [
     "HSLM_A",
@@ -256,11 +256,12 @@ class AxleGroup(Parameters):
     loads : tuple of float, optional
         Each axle's load [N].
     count : int
-        How many such groups in a row [-].
+        How many such groups in a row [-]; 1 by default.
     pitch : float
-        From one repeated group's first axle to the next's [m] (``count`` > 1).
+        From one repeated group's first axle to the next's [m] (used with ``count`` > 1).
     gap : float
-        From the (last repeated) group's last axle to the next group's first [m].
+        From the (last repeated) group's last axle to the next group's first [m] (not used by
+        the last group).
     """
 
     axles: tuple[float, ...] = quantity_field("m", "non_negative", bounds=(0.0, 1000.0))
@@ -293,6 +294,11 @@ class AxleGroup(Parameters):
                 f"AxleGroup.pitch = {self.pitch} m is shorter than the group ({self.axles[-1]} m): "
                 f"the repeated groups would overlap [m]"
             )
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "pitch" in given and self.count == 1:
+            return {"pitch": "the group is not repeated (count = 1)"}
+        return {}
 
     def axle_loads(self) -> list[float]:
         """Each axle's load [N]."""
@@ -330,6 +336,10 @@ def load_axle_train(name_or_path: str | Path) -> AxleTrain:
             positions.extend(start + x for x in group.axles)
             loads.extend(group.axle_loads())
         cursor = positions[-1] + group.gap
+        if number_ == len(groups) and "gap" in table:
+            warn_unused(
+                path, f"group {number_}", "gap", table["gap"], "m", "no group follows the last"
+            )
     return AxleTrain(
         name=meta.name, positions=np.array(positions), loads=np.array(loads), source=meta.source
     )

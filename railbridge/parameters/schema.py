@@ -6,7 +6,9 @@ which maps onto a frozen dataclass whose fields declare their unit and range wit
 them on creation; :func:`build_table` and :func:`build_document` build the dataclasses from a file's
 tables, so that an unknown key (with a close-match suggestion), a missing key, a wrong type and a
 value out of range raise :class:`~railbridge.errors.ParameterError` naming the file, the table, the
-key, the value and the unit.
+key, the value and the unit; a key given where it has no effect (a class says which in
+:meth:`Parameters._unused`) gives an :class:`~railbridge.errors.UnusedParameterWarning`
+(:func:`warn_unused`).
 
 Units are SI throughout.
 """
@@ -24,7 +26,7 @@ from typing import Any, TypeVar
 
 from .. import arguments
 from ..arguments import Check
-from ..errors import ParameterError, RailbridgeWarning
+from ..errors import ParameterError, RailbridgeWarning, UnusedParameterWarning
 
 __all__ = [
     "Meta",
@@ -34,6 +36,7 @@ __all__ = [
     "choice_field",
     "coerce",
     "quantity_field",
+    "warn_unused",
 ]
 
 P = TypeVar("P")
@@ -101,8 +104,9 @@ class Parameters:
     :func:`choice_field` field on creation.
 
     A failed check raises ``ParameterError: Class.field must be > 0 [unit], got value`` or
-    ``Class.field must be one of 'a', 'b', got 'c'``. Subclasses add cross-field checks in
-    ``_check()``.
+    ``Class.field must be one of 'a', 'b', got 'c'``; a field whose default is None may be None
+    (not given). Subclasses add cross-field checks in ``_check()`` and say in ``_unused()``
+    which of the keys a file gives have no effect.
     """
 
     __slots__ = ()
@@ -113,7 +117,8 @@ class Parameters:
             value = getattr(self, f.name)
             where = f"{type(self).__name__}.{f.name}"
             if "choices" in f.metadata:
-                arguments.choice(where, value, f.metadata["choices"])
+                if not (value is None and f.default is None):
+                    arguments.choice(where, value, f.metadata["choices"])
                 continue
             check = f.metadata.get("check")
             if check is None or (value is None and f.default is None):
@@ -142,6 +147,12 @@ class Parameters:
     def _check(self) -> None:
         """Cross-field checks; override in subclasses."""
 
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        """The keys of ``given`` (those a file's table gives) that have no effect with the
+        others, each with the reason (``{"frequencies": "reference = 'modes' fits ..."}``);
+        override in subclasses. :func:`build_table` warns of each."""
+        return {}
+
 
 @dataclass(frozen=True, slots=True)
 class Meta:
@@ -152,7 +163,7 @@ class Meta:
     name : str
         Catalogue name of the set.
     source : str
-        Where the numbers come from (table, clause, reference).
+        Where the numbers come from (table, clause, reference); empty by default.
     assumptions : tuple of str
         What the file assumes beyond its source.
     reference : str or None
@@ -162,7 +173,7 @@ class Meta:
     """
 
     name: str
-    source: str
+    source: str = ""
     assumptions: tuple[str, ...] = ()
     reference: str | None = None
 
@@ -199,11 +210,41 @@ def coerce(value: Any, hint: Any, where: str, unit: str) -> Any:
     return value
 
 
+def warn_unused(
+    path: Path | str, table_name: str, key: str, value: Any, unit: str, reason: str
+) -> None:
+    """Warn that a file's key has no effect: ``path: [table] key = value [unit] is given but
+    unused: reason`` (an :class:`~railbridge.errors.UnusedParameterWarning`).
+
+    Parameters
+    ----------
+    path : Path or str
+        The file.
+    table_name : str
+        Its table (``"damping"``, ``"group 2"``).
+    key : str
+        The key.
+    value : object
+        Its value as the file gives it.
+    unit : str
+        Its unit (``""`` for a name or a flag).
+    reason : str
+        Why it has no effect, and when it would have one.
+    """
+    shown = f" [{unit}]" if unit and unit != "-" else ""
+    warnings.warn(
+        f"{path}: [{table_name}] {key} = {value!r}{shown} is given but unused: {reason}",
+        UnusedParameterWarning,
+        stacklevel=3,
+    )
+
+
 def build_table(cls: type[P], table: dict[str, Any], path: Path, table_name: str) -> P:
     """Build the dataclass ``cls`` from one TOML table.
 
     Unknown keys (with a suggestion), missing required keys, wrong types and failed range checks
-    raise :class:`ParameterError` naming ``path``, ``[table_name]`` and the key.
+    raise :class:`ParameterError` naming ``path``, ``[table_name]`` and the key; a key the class
+    finds without effect (``_unused``) gives an :class:`~railbridge.errors.UnusedParameterWarning`.
     """
     if not isinstance(table, dict):
         raise ParameterError(f"{path}: [{table_name}] must be a table, got {table!r}")
@@ -236,17 +277,22 @@ def build_table(cls: type[P], table: dict[str, Any], path: Path, table_name: str
             built = cls(**values)
         for warning in caught:
             if issubclass(warning.category, RailbridgeWarning):
-                warnings.warn(f"{path}: [{table_name}] {warning.message}", RailbridgeWarning, 2)
+                warnings.warn(f"{path}: [{table_name}] {warning.message}", warning.category, 2)
             else:
                 warnings.warn_explicit(
                     warning.message, warning.category, warning.filename, warning.lineno
                 )
-        return built
     except ParameterError as error:
         key = _failed_field(str(error), fields)
         value = f" = {values[key]!r}" if key in values else ""
         place = f"[{table_name}] {key}{value}" if key else f"[{table_name}]"
         raise ParameterError(f"{path}: {place}: {error}") from error
+    if isinstance(built, Parameters):
+        for key, reason in built._unused(frozenset(table)).items():
+            warn_unused(
+                path, table_name, key, table[key], fields[key].metadata.get("unit", ""), reason
+            )
+    return built
 
 
 def _failed_field(message: str, fields: dict[str, Any]) -> str:
@@ -259,7 +305,8 @@ def _failed_field(message: str, fields: dict[str, Any]) -> str:
 def build_document(
     cls: type[P], document: dict[str, Any], path: Path, skip: tuple[str, ...] = ()
 ) -> P:
-    """Build a top-level dataclass whose fields are the file's tables."""
+    """Build a top-level dataclass whose fields are the file's tables; a table whose field has
+    a default may be left out (the default is taken)."""
     fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
     hints = typing.get_type_hints(cls)
     for key in document:
@@ -271,6 +318,12 @@ def build_document(
         if not dataclasses.is_dataclass(hint):
             continue
         if name not in document:
+            optional = not (
+                fields[name].default is dataclasses.MISSING
+                and fields[name].default_factory is dataclasses.MISSING
+            )
+            if optional:
+                continue
             raise ParameterError(f"{path}: missing table [{name}]")
         values[name] = build_table(hint, document[name], path, name)
     return cls(**values)

@@ -34,6 +34,7 @@ import itertools
 import math
 import re
 import typing
+import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -42,9 +43,9 @@ from typing import Any
 import numpy as np
 
 from ..arguments import choice, integer, suggest
-from ..errors import ParameterError
+from ..errors import ParameterError, UnusedParameterWarning
 from ..parameters.catalogue import read_toml, resolve, resolve_reference
-from ..parameters.schema import Meta, build_table, coerce
+from ..parameters.schema import Meta, build_table, coerce, warn_unused
 from ..quantities import ALL_HISTORIES, TABLE4
 from ..scenario import Scenario, load_scenario
 from ..track.irregularities import shift_phases
@@ -782,6 +783,7 @@ def study_spec(
         max(1, len(points)) * math.prod(len(v) for v in grid_values.values()),
         f"{where}: [grid] and [[list]]",
     )
+    _warn_overridden(where, fixed, grid_values, points)
     return StudySpec(
         meta=Meta(name=name, source=source),
         base=scenario,
@@ -795,6 +797,37 @@ def study_spec(
         else _resonance_map(resonance_map, fixed_base, f"{where}: [resonance_map]"),
         path=path,
     )
+
+
+def _warn_overridden(
+    where: str,
+    fixed: Mapping[str, Any],
+    grid: Mapping[str, Any],
+    entries: tuple[dict[str, Any], ...],
+) -> None:
+    """Warn of a value that the study's other tables set again for every scenario it would
+    reach: a [fixed] path that [grid] or every [[list]] entry sets, a [[list]] entry's path
+    that [grid] sets (the grid's values win). (:data:`STUDY_DEFAULTS` join [fixed] only where
+    nothing else sets them.)"""
+    for path, value in fixed.items():
+        setter = (
+            "[grid]"
+            if path in grid
+            else "every [[list]] entry"
+            if entries and all(path in entry for entry in entries)
+            else None
+        )
+        if setter is not None:
+            warn_unused(where, "fixed", path, value, "", f"{setter} sets it for every scenario")
+    for number, entry in enumerate(entries, start=1):
+        for path in entry:
+            if path in grid:
+                warnings.warn(
+                    f"{where}: [[list]] entry {number} {path} = {entry[path]!r} is given but "
+                    "unused: [grid] sets it for every scenario",
+                    UnusedParameterWarning,
+                    stacklevel=3,
+                )
 
 
 def load_spec(name_or_path: str | Path) -> StudySpec:

@@ -23,15 +23,25 @@ class SprungMassBody(Parameters):
     ----------
     mass : float
         Mass [kg].
-    height : float
-        Height of its centre of gravity above the contact point [m].
     length : float
         Spacing of consecutive sprung masses in a train [m].
+    height : float
+        Height of its centre of gravity above the contact point [m], 1 m by default. It changes
+        no result (the mass only bounces, its rotations held, and it takes no lateral force):
+        a file need not give it.
     """
 
     mass: float = quantity_field("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
-    height: float = quantity_field("m", bounds=(1e-3, 10.0), usual=(0.1, 5.0))
     length: float = quantity_field("m", bounds=(0.1, 100.0), usual=(1.0, 40.0))
+    height: float = quantity_field("m", default=1.0, bounds=(1e-3, 10.0), usual=(0.1, 5.0))
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "height" not in given:
+            return {}
+        return {
+            "height": "the sprung mass only bounces (its rotations are held) and takes no "
+            "lateral force, so the height of its centre of gravity changes no result"
+        }
 
 
 @dataclass(frozen=True, slots=True)

@@ -37,7 +37,8 @@ class TrainComposition(Parameters):
     cars_per_unit : int
         Cars in each unit [-].
     gap_between_units : float
-        Extra distance between the couplers of two units, beyond the cars' own lengths [m].
+        Extra distance between the couplers of two units, beyond the cars' own lengths [m];
+        0 by default (used with two units or more).
     """
 
     vehicle: str
@@ -53,6 +54,11 @@ class TrainComposition(Parameters):
                 raise ParameterError(
                     f"TrainComposition.{name} must be an integer [-], got {getattr(self, name)!r}"
                 )
+
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "gap_between_units" in given and self.number_of_units == 1:
+            return {"gap_between_units": "the train is one unit (number_of_units = 1)"}
+        return {}
 
 
 @dataclass(frozen=True, slots=True)
