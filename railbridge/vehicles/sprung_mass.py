@@ -27,8 +27,8 @@ class SprungMassBody(Parameters):
         Spacing of consecutive sprung masses in a train [m].
     height : float
         Height of its centre of gravity above the contact point [m], 1 m by default. It changes
-        no result (the mass only bounces, its rotations held, and it takes no lateral force):
-        a file need not give it.
+        no result, to round-off (the mass only bounces, its rotations held, and it takes no
+        lateral force): a file need not give it.
     """
 
     mass: float = quantity_field("kg", bounds=(1e-3, 1e7), usual=(10.0, 2e5))
@@ -40,7 +40,8 @@ class SprungMassBody(Parameters):
             return {}
         return {
             "height": "the sprung mass only bounces (its rotations are held) and takes no "
-            "lateral force, so the height of its centre of gravity changes no result"
+            "lateral force, so the height of its centre of gravity changes no result (to "
+            "round-off)"
         }
 
 
