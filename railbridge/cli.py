@@ -11,7 +11,9 @@
   :mod:`railbridge.study`;
 - ``railbridge check BRIDGE --line-speed-kmh V``: the EN 1991-2 dynamic check, every HSLM-A
   train over the speed range (:mod:`railbridge.codes.dynamic_check`), with its figure and JSON;
-- ``railbridge models``: the bundled parameter files and the installed vehicle types.
+- ``railbridge models``: the bundled parameter files and the installed vehicle types;
+- ``railbridge new bridge|scenario|vehicle NAME``: a commented parameter file that runs as it
+  is (:mod:`railbridge.parameters.templates`), each key with its meaning, unit, range and default.
 
 Progress goes to stderr through :mod:`logging` (``--quiet`` keeps only warnings). Exit status:
 0 done, 1 some scenario of a study failed, 2 bad input, a failed solve or a file that cannot be
@@ -26,11 +28,12 @@ import gc
 import logging
 import os
 import sys
+import warnings
 from pathlib import Path
 from typing import Any
 
 from .constants import STANDARD_GRAVITY
-from .errors import ParameterError, RailbridgeError
+from .errors import ParameterError, RailbridgeError, UnusedParameterWarning
 from .io import atomic_folder, check_output_folder, json_text, write_json
 from .parameters import catalogue
 from .parameters.catalogue import models_directory
@@ -72,7 +75,12 @@ def _modes(args: argparse.Namespace) -> int:
     from .vehicles.registry import load_vehicle
 
     vehicle = load_vehicle(args.vehicle)
-    bridge = load_bridge(args.bridge)
+    with warnings.catch_warnings():
+        if args.rotary_inertia == "table":  # the one reading that uses the section's Ir_y
+            warnings.filterwarnings(
+                "ignore", r".*\[section\] bending_mass_inertia = ", UnusedParameterWarning
+            )
+        bridge = load_bridge(args.bridge)
     if hasattr(bridge, "deck"):
         raise ParameterError(
             f"--bridge {args.bridge!r} is a deck of imported modes: `railbridge modes` computes a "
@@ -266,6 +274,129 @@ def _models(args: argparse.Namespace) -> int:
     print("vehicle types:")
     for name, origin in vehicle_type_origins().items():
         print(f"  {name}: {origin}")
+    return EXIT_DONE
+
+
+# --------------------------------------------------------------------------------------------
+# New parameter files
+# --------------------------------------------------------------------------------------------
+
+NEW_KINDS = ("bridge", "scenario", "vehicle")
+"""What ``railbridge new`` writes."""
+
+TEMPLATE_KEYS = (
+    "Each key has its meaning, unit, range and default above it. The keys written out are "
+    "required; a commented key (#) takes its default (a description's None: the key left out). "
+    "SI units."
+)
+
+
+def _template_meta(name: str) -> dict[str, Any]:
+    return {"name": name, "source": "where the numbers come from (drawings, a table, a clause)"}
+
+
+def _bridge_template(name: str, file: str, args: argparse.Namespace) -> tuple[str, Any]:
+    from .bridge.files import load_bridge
+    from .bridge.parameters import Bridge
+    from .parameters.catalogue import read_toml, resolve
+    from .parameters.templates import document_tables, field_docs, template_text
+
+    example = read_toml(resolve("bridges", "box-girder-36m"))
+    header = [
+        f"{name}: a bridge file of railbridge, a beam deck (railbridge new bridge, railbridge "
+        f"{__version__}).",
+        "The values are those of the paper's 36 m box girder (its Table 2, the bundled "
+        "box-girder-36m): replace them with your bridge's. " + TEMPLATE_KEYS,
+        f"Check it against EN 1991-2: railbridge check {file} --line-speed-kmh 200. Its modes: "
+        f"railbridge modes --bridge {file}. A train over it: railbridge new scenario my-run "
+        f"--bridge {file}, then railbridge run my-run.toml.",
+    ]
+    text = template_text(
+        document_tables(Bridge),
+        {**example, "meta": _template_meta(name)},
+        header=header,
+        notes=field_docs(Bridge),
+        where="railbridge new bridge",
+    )
+    return text, load_bridge
+
+
+def _scenario_template(name: str, file: str, args: argparse.Namespace) -> tuple[str, Any]:
+    from .parameters.catalogue import read_toml, resolve, resolve_reference
+    from .parameters.templates import template_text
+    from .scenario import TABLES, load_scenario
+
+    bridge = args.bridge or "box-girder-36m"
+    resolve_reference("bridges", bridge, Path(file), "--bridge")  # before anything is written
+    example = read_toml(resolve("scenarios", "paper-n5"))
+    example["meta"] = _template_meta(name)
+    example["models"] = {**example["models"], "bridge": bridge}
+    header = [
+        f"{name}: a scenario file of railbridge, a train over a bridge (railbridge new "
+        f"scenario, railbridge {__version__}).",
+        f"It runs the paper's train (xia-emu-2x4) at 20 m/s over {bridge} on the paper's rails "
+        "and wheels of its case n = 5 (paper-n5), with railbridge's default readings: change "
+        "the models, the speed and the options. " + TEMPLATE_KEYS,
+        f"Run it: railbridge run {file} (the results in results/{name}/).",
+    ]
+    text = template_text(TABLES, example, header=header, where="railbridge new scenario")
+    return text, load_scenario
+
+
+def _vehicle_template(name: str, file: str, args: argparse.Namespace) -> tuple[str, Any]:
+    from .parameters.catalogue import read_toml, resolve
+    from .parameters.templates import document_tables, field_docs, summary, template_text
+    from .vehicles.registry import load_vehicle, vehicle_type, vehicle_types
+
+    cls = vehicle_type(args.type or "car15", where="--type: ")
+    if cls.example is None:
+        raise ParameterError(
+            f"--type {cls.type_name!r}: the vehicle type names no example file (its class's "
+            "'example'), from which a template takes its values"
+        )
+    example_path = resolve("vehicles", cls.example)
+    example = read_toml(example_path)
+    types = ", ".join(vehicle_types())
+    header = [
+        f"{name}: a vehicle file of railbridge, of type {cls.type_name} (railbridge new vehicle, "
+        f"railbridge {__version__}): {summary(cls)}",
+        f"The values are those of {example_path.stem} (the type's example): replace them with "
+        "your vehicle's. " + TEMPLATE_KEYS,
+        f"Its modes: railbridge modes --vehicle {file}. In a train file: [composition] vehicle "
+        f'= "{file}".',
+    ]
+    text = template_text(
+        document_tables(cls.parameters_class),
+        {**example, "meta": _template_meta(name)},
+        header=header,
+        notes=field_docs(cls.parameters_class),
+        top={"type": (cls.type_name, f"The vehicle type, one of those installed: {types}.")},
+        where="railbridge new vehicle",
+    )
+    return text, load_vehicle
+
+
+def _new(args: argparse.Namespace) -> int:
+    from .io import atomic_path
+
+    for option, kind in (("bridge", "scenario"), ("type", "vehicle")):
+        if getattr(args, option) is not None and args.kind != kind:
+            raise ParameterError(f"--{option} is an option of `railbridge new {kind}`")
+    name = args.name.removesuffix(".toml")
+    if not name.strip() or Path(name).name != name:
+        raise ParameterError(f"NAME must be a file name without a folder, got {args.name!r}")
+    output = Path(args.output) if args.output else Path(f"{name}.toml")
+    if output.exists():
+        raise ParameterError(
+            f"{output} exists: railbridge new does not overwrite a file (remove it, or give "
+            "another --output)"
+        )
+    writers = {"bridge": _bridge_template, "scenario": _scenario_template}
+    text, load = writers.get(args.kind, _vehicle_template)(name, str(output), args)
+    with atomic_path(output) as temporary:
+        temporary.write_text(text, encoding="utf-8")
+        load(temporary)  # the template loads as it is, or nothing is written
+    print(f"Written: {output}")
     return EXIT_DONE
 
 
@@ -503,6 +634,24 @@ def _parser() -> argparse.ArgumentParser:
 
     models = commands.add_parser("models", help="list the bundled parameter files")
     models.set_defaults(handler=_models)
+
+    new = commands.add_parser(
+        "new", help="write a commented parameter file that runs as it is (a template)"
+    )
+    new.add_argument("kind", choices=NEW_KINDS, help="what the file is: %(choices)s")
+    new.add_argument("name", help="its [meta] name; the file is NAME.toml unless --output says")
+    new.add_argument("--output", help="the file to write (default NAME.toml); never overwritten")
+    new.add_argument(
+        "--bridge",
+        help="scenario: its bridge, a catalogue name or a file relative to the scenario's "
+        "(default box-girder-36m)",
+    )
+    new.add_argument(
+        "--type",
+        help="vehicle: its type (default car15, the paper's car; sprung_mass, or an installed "
+        "plug-in's)",
+    )
+    new.set_defaults(handler=_new)
     return parser
 
 

@@ -79,7 +79,13 @@ class ModelNames:
 
     Parameters
     ----------
-    bridge, train, irregularities : str
+    bridge : str
+        The bridge file: a catalogue name (``railbridge models`` lists them) or a path.
+    train : str
+        The train file (of vehicle models): a catalogue name or a path.
+    irregularities : str
+        The rail and wheel irregularities' file: a catalogue name (``"none"``: a perfect
+        track) or a path.
     """
 
     bridge: str

@@ -247,10 +247,18 @@ def test_a_misspelt_optional_key_is_still_refused(tmp_path):
         load_bridge(write(tmp_path, "minimal.toml", text))
 
 
-def test_the_rotary_inertia_table_reading_needs_its_key(files):
+def test_the_rotary_inertia_table_reading_needs_its_key(files, tmp_path):
     bridge = load_bridge(files[0])
     with pytest.raises(ParameterError, match=r"rotary_inertia = 'table' needs the section's"):
         beam_model(bridge, "table")
+    # the one command that uses the key does not call it unused (warnings are errors here)
+    text = MINIMAL.replace("[section]\n", "[section]\nbending_mass_inertia = 1134090.97\n")
+    path = write(tmp_path, "with-ir-y.toml", text)
+    arguments = ["--quiet", "modes", "--bridge", str(path), "--vehicle", "sprung-mass"]
+    output = ["--output", str(tmp_path / "modes")]
+    assert main([*arguments, "--rotary-inertia", "table", *output]) == 0
+    with pytest.warns(UnusedParameterWarning, match=r"with-ir-y\.toml: \[section\] bending_mass"):
+        assert main([*arguments, *output]) == 0
 
 
 # --------------------------------------------------------------------------------------------
