@@ -16,6 +16,7 @@ beam's modes 1 and 5. A key given where it has no effect gives an
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -42,6 +43,7 @@ __all__ = [
     "Material",
     "Supports",
     "load_beam",
+    "unused_across_tables",
 ]
 
 DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
@@ -417,14 +419,25 @@ def load_beam(path: Path, document: dict | None = None) -> Bridge:
     """
     document = read_toml(path) if document is None else document
     bridge = build_document(Bridge, document, path)
-    supports = document.get("supports", {})
-    if "intermediate" in supports and bridge.geometry.number_of_spans == 1:
-        warn_unused(
-            path,
-            "supports",
-            "intermediate",
-            supports["intermediate"],
-            "",
-            "the deck has one span (no [geometry] spans), so no intermediate support",
-        )
+    for (table, key), reason in unused_across_tables(bridge, document).items():
+        warn_unused(path, table, key, document[table][key], "", reason)
     return bridge
+
+
+def unused_across_tables(
+    bridge: Bridge, document: Mapping[str, Iterable[str]]
+) -> dict[tuple[str, str], str]:
+    """The keys a beam bridge file gives that another of its tables leaves without effect
+    (``[supports] intermediate`` on one span), each with why; a table's own are its class's.
+
+    Parameters
+    ----------
+    bridge : Bridge
+        The bridge loaded from ``document``.
+    document : mapping
+        Each table's keys (the file's tables).
+    """
+    if "intermediate" in document.get("supports", ()) and bridge.geometry.number_of_spans == 1:
+        reason = "the deck has one span (no [geometry] spans), so no intermediate support"
+        return {("supports", "intermediate"): reason}
+    return {}

@@ -3,7 +3,9 @@
 - :mod:`railbridge.parameters.schema`: :func:`quantity_field` and :func:`choice_field` fields,
   :class:`Parameters` (self-checking value objects), :class:`Meta`, the table builders;
 - :mod:`railbridge.parameters.catalogue`: the bundled models, name and reference resolution,
-  reading TOML, the published data sets.
+  reading TOML, the published data sets;
+- :mod:`railbridge.parameters.templates`: commented templates of parameter files written from
+  the schema (``railbridge new``).
 
 The parameter classes of each model live with the model: the bridge's in
 :mod:`railbridge.bridge.parameters`, a vehicle type's beside it in :mod:`railbridge.vehicles`, the

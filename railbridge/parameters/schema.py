@@ -36,6 +36,7 @@ __all__ = [
     "choice_field",
     "coerce",
     "quantity_field",
+    "unused_keys",
     "warn_unused",
 ]
 
@@ -210,6 +211,12 @@ def coerce(value: Any, hint: Any, where: str, unit: str) -> Any:
     return value
 
 
+def unused_keys(obj: Any, given: Iterable[str]) -> dict[str, str]:
+    """The keys of ``given`` that have no effect in the value object ``obj``, each with why
+    (its class's ``_unused``; empty for an object that is not :class:`Parameters`)."""
+    return obj._unused(frozenset(given)) if isinstance(obj, Parameters) else {}
+
+
 def warn_unused(
     path: Path | str, table_name: str, key: str, value: Any, unit: str, reason: str
 ) -> None:
@@ -287,11 +294,9 @@ def build_table(cls: type[P], table: dict[str, Any], path: Path, table_name: str
         value = f" = {values[key]!r}" if key in values else ""
         place = f"[{table_name}] {key}{value}" if key else f"[{table_name}]"
         raise ParameterError(f"{path}: {place}: {error}") from error
-    if isinstance(built, Parameters):
-        for key, reason in built._unused(frozenset(table)).items():
-            warn_unused(
-                path, table_name, key, table[key], fields[key].metadata.get("unit", ""), reason
-            )
+    for key, reason in unused_keys(built, table).items():
+        unit = fields[key].metadata.get("unit", "")
+        warn_unused(path, table_name, key, table[key], unit, reason)
     return built
 
 

@@ -23,7 +23,7 @@ import inspect
 import json
 import math
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -33,12 +33,13 @@ import numpy as np
 from ..analysis import deck_modes
 from ..arguments import suggest
 from ..assessment.resonance import passage_resonance
+from ..bridge.parameters import unused_across_tables
 from ..errors import ParameterError, RailbridgeError, SimulationError
 from ..io import write_json, write_text
 from ..parameters import catalogue
 from ..parameters.catalogue import resolve_reference
-from ..parameters.schema import Meta
-from ..scenario import Scenario, load_scenario
+from ..parameters.schema import Meta, unused_keys
+from ..scenario import OPTIONAL_TABLES, Scenario, load_scenario, unused_options
 from .executors import open_pool
 from .progress import Progress, progress_sink
 from .spec import ALIASES, StudySpec, WorstSpec, apply, as_spec, objective_column
@@ -474,9 +475,37 @@ def _is_array_of_tables(value: Any) -> bool:
     return isinstance(value, tuple) and bool(value) and all(_is_table(v) for v in value)
 
 
-def _toml_tables(obj: Any, prefix: str = "", skip: tuple[str, ...] = ()) -> list[str]:
-    """TOML lines of a dataclass: its values, then its tables, then its arrays of tables."""
+def _keys(obj: Any) -> list[str]:
+    """A value object's field names (none for another value)."""
+    return [f.name for f in dataclasses.fields(obj)] if _is_table(obj) else []
+
+
+def _left_out(obj: Any, unused: Sequence[str] = ()) -> set[str]:
+    """The fields of ``obj`` a written file leaves out: those without effect (its class's, and
+    ``unused``) that hold their default, so that the file loads back the same and without a
+    warning of a key given but unused."""
+    names = set(unused) | set(unused_keys(obj, [f.name for f in dataclasses.fields(obj)]))
+    return {
+        f.name
+        for f in dataclasses.fields(obj)
+        if f.name in names
+        and f.default is not dataclasses.MISSING
+        and getattr(obj, f.name) == f.default
+    }
+
+
+def _toml_tables(
+    obj: Any,
+    prefix: str = "",
+    skip: tuple[str, ...] = (),
+    unused: Mapping[str, Sequence[str]] | None = None,
+) -> list[str]:
+    """TOML lines of a dataclass: its values, then its tables, then its arrays of tables (no
+    key without effect at its default: :func:`_left_out`; ``unused``: by table name, the keys
+    another table leaves without effect)."""
     lines: list[str] = []
+    unused = unused or {}
+    skip = (*skip, *_left_out(obj, unused.get(prefix.removesuffix("."), ())))
     fields = [(f.name, getattr(obj, f.name)) for f in dataclasses.fields(obj) if f.name not in skip]
     for name, value in fields:
         if value is None or _is_table(value) or _is_array_of_tables(value):
@@ -487,7 +516,7 @@ def _toml_tables(obj: Any, prefix: str = "", skip: tuple[str, ...] = ()) -> list
     for name, value in fields:
         if _is_table(value):
             table = f"{prefix}{name}"
-            lines += ["", f"[{table}]", *_toml_tables(value, f"{table}.")]
+            lines += ["", f"[{table}]", *_toml_tables(value, f"{table}.", unused=unused)]
     for name, value in fields:
         if _is_array_of_tables(value):
             table = f"{prefix}{FILE_NAMES.get(name, name)}"
@@ -500,7 +529,11 @@ def _bridge_tables(bridge: Any) -> list[str]:
     """A bridge's TOML lines: a beam's tables, or a modes bridge's (its modes file by its
     absolute path). A chain of decks is refused: its decks are other files."""
     if not hasattr(bridge, "deck"):
-        return _toml_tables(bridge)
+        every_key = {f.name: _keys(getattr(bridge, f.name)) for f in dataclasses.fields(bridge)}
+        unused: dict[str, list[str]] = {}
+        for table, key in unused_across_tables(bridge, every_key):
+            unused.setdefault(table, []).append(key)
+        return _toml_tables(bridge, unused=unused)
     if bridge.path is None or bridge.modes.file.startswith("("):
         raise ParameterError(
             f"bridge {bridge.meta.name!r}: a varied chain of decks cannot be written as one "
@@ -611,8 +644,11 @@ def write_scenario(
         scenario, meta=meta, names=dataclasses.replace(scenario.names, **names)
     )
     lines = ["", "[meta]", *_toml_tables(meta), "", "[models]", *_toml_tables(document.names)]
+    every_key = {table: _keys(getattr(document, table)) for table in OPTIONAL_TABLES}
+    unused = unused_options(document, every_key)
     for table in ("conditions", "vehicle_run", "passage"):
-        lines += ["", f"[{table}]", *_toml_tables(getattr(document, table))]
+        keys = [key for (name, key) in unused if name == table]
+        lines += ["", f"[{table}]", *_toml_tables(getattr(document, table), unused={"": keys})]
     path = write_text(folder / "scenarios" / f"{name}.toml", _document(header, lines))
     if scenario_key(load_scenario(path)) != scenario_key(scenario):
         raise SimulationError(f"{path}: the written scenario does not load back the same")
