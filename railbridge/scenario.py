@@ -278,6 +278,11 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     Model names resolve first as paths relative to the scenario file, then in the ``models/``
     folder beside the scenario's folder, then in the bundled catalogue
     (:func:`railbridge.parameters.resolve_reference`).
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a key given without effect with the scenario's models (:func:`unused_options`).
     """
     path = resolve("scenarios", name_or_path)
     document = read_toml(path)

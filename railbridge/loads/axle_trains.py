@@ -312,6 +312,11 @@ def load_axle_train(name_or_path: str | Path) -> AxleTrain:
     ------
     ParameterError
         Naming the file, the group and the key.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a group's ``pitch`` without repetition, and the last group's ``gap``.
     """
     path = resolve("axle_trains", name_or_path)
     document = read_toml(path)

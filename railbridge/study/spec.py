@@ -752,6 +752,11 @@ def study_spec(
     ------
     ParameterError
         If a path is unknown (with a suggestion), a value list is empty, or a table is malformed.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a [fixed] or [[list]] value that [grid] (or every [[list]] entry) sets again.
     """
     where = str(path) if path else f"study {name!r}"
     scenario = base if isinstance(base, Scenario) else load_scenario(base)
