@@ -110,3 +110,24 @@ def test_readme_python_example_runs(tmp_path):
     assert printed, completed.stdout
     assert float(printed.group(1)) == pytest.approx(-24913e3, rel=PAPER_MOMENT_TOLERANCE)
     assert (tmp_path / "results" / "paper-n5" / "report.md").is_file()
+
+
+def test_the_guide_s_minimal_bridge_file_is_the_simply_supported_beam_of_its_numbers():
+    """The check page's bridge file (material, section, span, damping, nothing else) loads without
+    a warning and is the simply supported Euler-Bernoulli beam of its numbers: its first vertical
+    bending frequency against pi / (2 L^2) sqrt(E I / m) (Blevins 1979, table 8-1a)."""
+    import math
+    import warnings
+
+    from railbridge.bridge.beam import beam_model
+    from railbridge.bridge.files import load_bridge
+    from railbridge.bridge.modes import beam_modes
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        bridge = load_bridge(DOCS / "examples" / "composite-22m.toml")
+    section, length = bridge.section, bridge.geometry.span_length
+    stiffness = bridge.material.elastic_modulus * section.vertical_bending_inertia
+    closed_form = math.pi / (2 * length**2) * math.sqrt(stiffness / section.mass_per_length)
+    first = beam_modes(beam_model(bridge), 6).family("vertical bending")[0]
+    assert first == pytest.approx(closed_form, rel=1e-4)  # 44 elements: 7e-8 measured
