@@ -232,3 +232,17 @@ def test_value_object_message():
 
 def test_parameter_error_is_a_value_error():
     assert issubclass(ParameterError, ValueError)
+
+
+def test_a_folder_of_a_bundled_name_does_not_hide_the_bundled_file(tmp_path, monkeypatch):
+    """A results folder named like a scenario (``paper-n5/`` in the working folder) is not the
+    scenario's file: the name still finds the bundled one; a folder of an unknown name is
+    refused as a folder."""
+    from railbridge.parameters.catalogue import resolve
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "paper-n5").mkdir()
+    assert resolve("scenarios", "paper-n5").name == "paper-n5.toml"
+    (tmp_path / "my-run").mkdir()
+    with pytest.raises(ParameterError, match=r"my-run is a folder, not a parameter file"):
+        resolve("scenarios", "my-run")

@@ -68,15 +68,16 @@ def resolve(kind: str, name_or_path: str | Path) -> Path:
         If it is neither an existing file nor a bundled name (with a suggestion).
     """
     path = Path(name_or_path)
-    if path.suffix == ".toml" or path.exists():
+    if path.suffix == ".toml" or path.is_file():
         if not path.is_file():
             raise ParameterError(f"parameter file not found: {path}")
         return path
-    known = catalogue(kind)
+    known = catalogue(kind)  # a folder of the same name (a results folder, say) is not a file
     if str(name_or_path) not in known:
+        folder = f" ({path} is a folder, not a parameter file)" if path.is_dir() else ""
         raise ParameterError(
-            f"no {kind} file named {str(name_or_path)!r}{suggest(str(name_or_path), known)}; "
-            f"bundled: {', '.join(known) or 'none'}"
+            f"no {kind} file named {str(name_or_path)!r}{folder}"
+            f"{suggest(str(name_or_path), known)}; bundled: {', '.join(known) or 'none'}"
         )
     return known[str(name_or_path)]
 

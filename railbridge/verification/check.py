@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeAlias
 
 import numpy as np
 
 __all__ = ["Check", "Curves", "Section", "of_peak_check", "relative_check"]
 
-Curves = dict[str, tuple[np.ndarray, np.ndarray]]
+Curves: TypeAlias = dict[str, tuple[np.ndarray, np.ndarray]]
 """A section's figure: each curve's label to its (x, y)."""
 
 
