@@ -26,12 +26,13 @@ import gc
 import logging
 import os
 import sys
+import warnings
 from pathlib import Path
 from typing import Any
 
 from .constants import STANDARD_GRAVITY
 from .errors import ParameterError, RailbridgeError
-from .io import atomic_folder, check_output_folder, json_text, write_json
+from .io import check_output_folder, json_text, write_json
 from .parameters import catalogue
 from .parameters.catalogue import models_directory
 from .version import __version__
@@ -143,12 +144,6 @@ def _run(args: argparse.Namespace) -> int:
     return EXIT_DONE
 
 
-CHECK_STORE = "trains"
-"""The subfolder of a check's output holding each finished train's sweep (the study store): a
-check interrupted resumes with the trains it finished, and a rerun with the same inputs reads
-them."""
-
-
 def _hslm_b_option(text: str | None) -> tuple[int, float] | None:
     """``--hslm-b N:d`` as (N, d)."""
     if text is None:
@@ -164,12 +159,29 @@ def _hslm_b_option(text: str | None) -> tuple[int, float] | None:
         ) from None
 
 
+def _damping_option(text: str) -> float | str:
+    """``--damping table|file|RATIO`` as check_bridge's ``damping_ratio``."""
+    if text in ("table", "file"):
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"must be 'table', 'file' or a damping ratio [-] such as 0.02, got {text!r}"
+        ) from None
+
+
+def _warning_line(message: Any, category: Any, *args: Any, **kwargs: Any) -> None:
+    """A railbridge warning as one line on stderr (the command's, not Python's two)."""
+    print(f"railbridge: warning: {message}", file=sys.stderr)
+
+
 def _check(args: argparse.Namespace) -> int:
     from .bridge.files import load_bridge
     from .codes.dynamic_check import check_bridge
+    from .errors import RailbridgeWarning
     from .loads.axle_trains import hslm_a, load_axle_train
-    from .output.report import check_report
-    from .output.study_figures import plot_bridge_check
+    from .output.report import CHECK_FILES, CHECK_STORE, format_check, write_check
     from .vehicles.train import load_train
 
     bridge = load_bridge(args.bridge)
@@ -193,65 +205,33 @@ def _check(args: argparse.Namespace) -> int:
         f"railbridge {__version__}: EN 1991-2 check of {bridge.meta.name!r} at "
         f"{args.line_speed_kmh:g} km/h -> {output}"
     )
-    check = check_bridge(
-        bridge,
-        args.line_speed_kmh / 3.6,
-        speed_step=args.speed_step_kmh / 3.6,
-        trains=trains,
-        bridge_type=args.bridge_type,
-        track=args.track,
-        damping_ratio=args.damping,
-        processes=args.processes,
-        progress=logger.info,
-        store=output / CHECK_STORE,
-        alpha=args.alpha,
-        maintenance=args.maintenance,
-        vehicle_trains=[load_train(name.strip()) for name in args.vehicle_trains.split(",")]
-        if args.vehicle_trains
-        else (),
-        vehicle_speed_step=args.vehicle_speed_step_kmh / 3.6,
-        comfort=args.comfort,
-        hslm_b=_hslm_b_option(args.hslm_b),
-    )
-    summary = check.summary()
-    with atomic_folder(output) as folder:
-        plot_bridge_check(check, folder / "check.png")
-        write_json(folder / "check.json", summary)
-        (folder / "check.md").write_text(check_report(summary), encoding="utf-8")
-        # last: the trains' store goes with the new folder (a rerun reads it)
-        if (output / CHECK_STORE).is_dir():
-            os.replace(output / CHECK_STORE, folder / CHECK_STORE)
-    acceleration = summary["deck_acceleration"]
-    print(f"dynamic analysis: {summary['dynamic_analysis_reason']}")
-    print(
-        f"deck acceleration: max {acceleration['max_m_s2']:.3f} m/s^2 ({acceleration['train']} "
-        f"at {acceleration['speed_kmh']:.1f} km/h), limit {acceleration['limit_m_s2']:g} m/s^2: "
-        f"{'passes' if acceleration['passes'] else 'FAILS'} ({acceleration['clause']})"
-    )
-    for name, row in summary["trains"].items():
-        print(
-            f"  {name:<9} a max {row['max_acceleration_m_s2']:7.3f} m/s^2 at "
-            f"{row['speed_at_max_acceleration_kmh']:6.1f} km/h; phi'dyn "
-            f"{row['phi_dynamic']:.3f} (1 + phi'dyn {'>' if row['exceeds_phi2'] else '<='} "
-            f"Phi2 = {summary['phi2']:.3f})"
+    with warnings.catch_warnings():
+        # the check's caveats (the bridge file's damping set aside) as one line each, at once
+        warnings.simplefilter("always", RailbridgeWarning)
+        warnings.showwarning = _warning_line
+        check = check_bridge(
+            bridge,
+            args.line_speed_kmh / 3.6,
+            speed_step=args.speed_step_kmh / 3.6,
+            trains=trains,
+            bridge_type=args.bridge_type,
+            track=args.track,
+            damping_ratio=args.damping,
+            processes=args.processes,
+            progress=logger.info,
+            store=output / CHECK_STORE,
+            alpha=args.alpha,
+            maintenance=args.maintenance,
+            vehicle_trains=[load_train(name.strip()) for name in args.vehicle_trains.split(",")]
+            if args.vehicle_trains
+            else (),
+            vehicle_speed_step=args.vehicle_speed_step_kmh / 3.6,
+            comfort=args.comfort,
+            hslm_b=_hslm_b_option(args.hslm_b),
         )
-    lm71 = summary["lm71"]
-    deflection, twist = lm71["deflection"], lm71["twist"]
-    print(
-        f"LM71 x {lm71['alpha']:g} x Phi: deflection "
-        f"{'passes' if deflection['passes'] else 'FAILS'}"
-        f" (max {1e3 * max(deflection['max_m']):.2f} mm), twist {twist['max_mm_per_3m']:.3f} "
-        f"mm/3 m (limit {twist['limit_mm_per_3m']:g}): {'passes' if twist['passes'] else 'FAILS'}"
-    )
-    for name, row in summary["vehicle_trains"].items():
-        comfort = row["comfort"]
-        print(
-            f"  {name} (vehicle dynamics, coupled): a max {row['max_acceleration_m_s2']:.3f} "
-            f"m/s^2 at {row['speed_at_max_acceleration_kmh']:.1f} km/h; carbody "
-            f"{comfort['max_carbody_acceleration_m_s2']:.3f} m/s^2, {comfort['level']} "
-            f"<= {comfort['limit_m_s2']:g}: {'passes' if comfort['passes'] else 'FAILS'}"
-        )
-    print(f"Written: {output}/ (check.md, check.json, check.png)")
+    summary = write_check(check, output)
+    print(format_check(summary))
+    print(f"Written: {output}/ ({', '.join(CHECK_FILES)})")
     if args.json:
         print(json_text(summary))
     return EXIT_DONE
@@ -357,18 +337,39 @@ def _resonance_map(args: argparse.Namespace) -> int:
     return EXIT_DONE
 
 
+SCHEDULER_TIMEOUT_HELP = "5 s"
+""":data:`railbridge.study.executors.SCHEDULER_TIMEOUT` as ``--help`` says it (the parser does
+not import the studies; a test keeps the two equal)."""
+
+
+def _processes_option(parser: Any, what: str) -> None:
+    """``--processes``, the same for every command that runs on local processes: None, all
+    cores (:func:`railbridge.study.executors.local_processes`)."""
+    parser.add_argument(
+        "--processes",
+        type=int,
+        metavar="N",
+        help=f"{what} in parallel on N local processes (default: all cores, os.cpu_count())",
+    )
+
+
 def _study_parser(commands: Any, name: str, help_text: str, handler: Any) -> None:
     parser = commands.add_parser(name, help=help_text)
     parser.add_argument("spec", help="study file (TOML) or catalogue name (models/studies)")
     parser.add_argument("--output", help="output folder (default: results/<study name>)")
-    parser.add_argument(
-        "--processes", type=int, help="local processes (default: all cores, os.cpu_count())"
-    )
+    _processes_option(parser, "scenarios")
     parser.add_argument(
         "--scheduler",
-        help="Dask scheduler address (tcp://host:8786); needs railbridge[distributed]",
+        metavar="ADDRESS",
+        help="Dask scheduler address, e.g. tcp://host:8786, to run on its cluster instead of "
+        "local processes; needs railbridge[distributed]; refused if it does not answer within "
+        f"{SCHEDULER_TIMEOUT_HELP} (default: none, local processes)",
     )
-    parser.add_argument("--cache", help="folder of the store of finished scenarios")
+    parser.add_argument(
+        "--cache",
+        metavar="FOLDER",
+        help="folder of the store of finished scenarios (default: <output>/scenarios)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=handler)
 
@@ -379,16 +380,37 @@ def _study_parser(commands: Any, name: str, help_text: str, handler: Any) -> Non
 
 
 def _parser() -> argparse.ArgumentParser:
+    from .codes.en1990 import TRACK_FORMS
+    from .codes.en1991 import BRIDGE_TYPES
+
     parser = argparse.ArgumentParser(prog="railbridge", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"railbridge {__version__}")
     parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
     commands = parser.add_subparsers(dest="command", required=True)
 
     modes = commands.add_parser("modes", help="modal analysis of a vehicle and a bridge")
-    modes.add_argument("--vehicle", default="xia-passenger-car", help="catalogue name or TOML path")
-    modes.add_argument("--bridge", default="box-girder-36m", help="catalogue name or TOML path")
-    modes.add_argument("--gravity", type=float, default=STANDARD_GRAVITY, help="[m/s^2]")
-    modes.add_argument("--bridge-modes", type=int, default=10, help="number of bridge modes")
+    modes.add_argument(
+        "--vehicle",
+        default="xia-passenger-car",
+        help="vehicle catalogue name or TOML path (default: %(default)s)",
+    )
+    modes.add_argument(
+        "--bridge",
+        default="box-girder-36m",
+        help="bridge catalogue name or TOML path (default: %(default)s)",
+    )
+    modes.add_argument(
+        "--gravity",
+        type=float,
+        default=STANDARD_GRAVITY,
+        help="gravity [m/s^2] (default: %(default)s)",
+    )
+    modes.add_argument(
+        "--bridge-modes",
+        type=int,
+        default=10,
+        help="number of bridge modes (default: %(default)s)",
+    )
     modes.add_argument(
         "--gravity-stiffness",
         action="store_true",
@@ -398,15 +420,17 @@ def _parser() -> argparse.ArgumentParser:
         "--rotary-inertia",
         choices=("none", "section", "table"),
         default="none",
-        help="reading of the deck's bending rotary inertia",
+        help="reading of the deck's bending rotary inertia (default: %(default)s)",
     )
-    modes.add_argument("--output", default="results/modes", help="output folder")
+    modes.add_argument(
+        "--output", default="results/modes", help="output folder (default: %(default)s)"
+    )
     modes.add_argument("--json", action="store_true", help="print the summary as JSON last")
     modes.set_defaults(handler=_modes)
 
     run = commands.add_parser("run", help="run a scenario: cars, bridge passage, results folder")
     run.add_argument("scenario", help="scenario catalogue name or TOML path")
-    run.add_argument("--output", help="results folder (default results/<scenario name>)")
+    run.add_argument("--output", help="results folder (default: results/<scenario name>)")
     run.add_argument(
         "--no-compare", action="store_true", help="skip the bridge solve with the other load model"
     )
@@ -414,9 +438,9 @@ def _parser() -> argparse.ArgumentParser:
         "--compare-on",
         choices=("modal", "fe"),
         default="modal",
-        help="bridge model of the load models' comparison (default modal: both load models on "
-        "the modal bridge, a fifth of the FE's time; on the paper's scenarios every compared "
-        "maximum within 0.11 %% of the FE bridge's)",
+        help="bridge model of the load models' comparison (default: %(default)s; modal: both "
+        "load models on the modal bridge, a fifth of the FE's time; on the paper's scenarios "
+        "every compared maximum within 0.11 %% of the FE bridge's)",
     )
     run.add_argument(
         "--no-report", action="store_true", help="skip writing report.md and amplification.png"
@@ -425,7 +449,7 @@ def _parser() -> argparse.ArgumentParser:
         "--interaction",
         choices=("none", "coupled"),
         help="override the scenario's [passage] interaction: 'coupled' also reports the "
-        "uncoupled maxima beside the coupled ones",
+        "uncoupled maxima beside the coupled ones (default: the scenario's)",
     )
     run.add_argument("--json", action="store_true", help="print the summary as JSON last")
     run.set_defaults(handler=_run)
@@ -452,9 +476,18 @@ def _parser() -> argparse.ArgumentParser:
     )
     check.add_argument("bridge", help="bridge catalogue name or TOML path")
     check.add_argument(
-        "--line-speed-kmh", type=float, required=True, help="maximum line speed [km/h]"
+        "--line-speed-kmh",
+        type=float,
+        required=True,
+        metavar="V",
+        help="maximum line speed [km/h] (required; check_bridge in Python takes m/s)",
     )
-    check.add_argument("--speed-step-kmh", type=float, default=1.0, help="speed step [km/h]")
+    check.add_argument(
+        "--speed-step-kmh",
+        type=float,
+        default=1.0,
+        help="speed step [km/h], four times finer near the resonant speeds (default: %(default)s)",
+    )
     check.add_argument(
         "--trains",
         help="HSLM-A trains and trains of axle loads, e.g. A1,A4,ice2 (default: EN 1991-2 "
@@ -464,40 +497,68 @@ def _parser() -> argparse.ArgumentParser:
         "--hslm-b",
         metavar="N:d",
         help="HSLM-B's number of 170 kN forces N and their spacing d [m], read from EN 1991-2 "
-        "for the span (railbridge does not carry that figure), e.g. 10:2.5",
+        "for the span (railbridge does not carry that figure), e.g. 10:2.5 (default: none; "
+        "required for a simply supported span under 7 m)",
     )
     check.add_argument(
         "--bridge-type",
+        choices=BRIDGE_TYPES,
         default="prestressed concrete",
-        help="for the damping of EN 1991-2 Table 6.6",
+        metavar="TYPE",
+        help="the deck's row of EN 1991-2 Table 6.6 for the damping: "
+        + ", ".join(f"'{kind}'" for kind in BRIDGE_TYPES)
+        + " (default: '%(default)s')",
     )
-    check.add_argument("--track", choices=("ballasted", "direct"), default="ballasted")
-    check.add_argument("--damping", type=float, help="damping ratio, overriding Table 6.6 [-]")
     check.add_argument(
-        "--alpha", type=float, default=1.0, help="LM71's classification factor (6.3.2(3)) [-]"
+        "--track",
+        choices=TRACK_FORMS,
+        default="ballasted",
+        help="the track, for the deck acceleration limit of EN 1990 A2.4.4.2.1: 3.5 m/s^2 "
+        "ballasted, 5 m/s^2 direct fastening (default: %(default)s)",
+    )
+    check.add_argument(
+        "--damping",
+        type=_damping_option,
+        default="table",
+        metavar="{table,file,RATIO}",
+        help="the damping ratio: 'table', EN 1991-2 Table 6.6 for --bridge-type with Figure "
+        "6.15's additional damping below 30 m (eq. 6.13); 'file', the bridge file's own "
+        "damping_ratio; or a ratio [-] such as 0.02. The check warns when it sets the file's "
+        "own ratio aside (default: %(default)s)",
+    )
+    check.add_argument(
+        "--alpha",
+        type=float,
+        default=1.0,
+        help="LM71's classification factor (EN 1991-2 6.3.2(3)) [-] (default: %(default)s)",
     )
     check.add_argument(
         "--maintenance",
         choices=("careful", "standard"),
         default="standard",
-        help="track maintenance, for the static checks' Phi (Phi2 or Phi3)",
+        help="track maintenance, for the static checks' Phi (Phi2 or Phi3) (default: %(default)s)",
     )
     check.add_argument(
         "--vehicle-trains",
         help="trains of vehicle models run with their dynamics, coupled to the deck, for the "
-        "passenger comfort (e.g. xia-emu-2x4)",
+        "passenger comfort, e.g. xia-emu-2x4 (default: none)",
     )
     check.add_argument(
-        "--vehicle-speed-step-kmh", type=float, default=10.0, help="their speed step [km/h]"
+        "--vehicle-speed-step-kmh",
+        type=float,
+        default=10.0,
+        help="the vehicle trains' speed step [km/h] (default: %(default)s)",
     )
     check.add_argument(
         "--comfort",
         choices=("very good", "good", "acceptable"),
         default="very good",
-        help="EN 1990 A2.4.4.3's comfort level",
+        metavar="LEVEL",
+        help="EN 1990 A2.4.4.3's comfort level: 'very good', 'good' or 'acceptable' (default: "
+        "'%(default)s')",
     )
-    check.add_argument("--processes", type=int, default=1, help="trains in parallel")
-    check.add_argument("--output", help="results folder (default results/check-<bridge>)")
+    _processes_option(check, "trains")
+    check.add_argument("--output", help="results folder (default: results/check-<bridge>)")
     check.add_argument("--json", action="store_true", help="print the summary as JSON last")
     check.set_defaults(handler=_check)
 

@@ -43,8 +43,8 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("vehicles", "bridge", "loads.moving_loads", "codes.simplified"),
     # 4: the load models; the scenario that ties the models together; the coupled models
     ("loads.load_models", "scenario", "interaction"),
-    # 5: the assessment, the budget, the static checks under LM71
-    ("assessment", "budget", "codes.lm71"),
+    # 5: the assessment, the budget, the static checks under LM71, the dynamic check's inputs
+    ("assessment", "budget", "codes.lm71", "codes.check_inputs"),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run

@@ -21,12 +21,20 @@ from railbridge.codes.en1991 import (
     en1991_dynamic_analysis_required,
     en1991_speed_range,
 )
-from railbridge.errors import ParameterError
+from railbridge.errors import ParameterError, RailbridgeWarning
 from railbridge.loads.axle_trains import hslm_a
 from railbridge.verification import en1991_checks, hslm_b_checks, short_span_bridge
 
 TOLERANCE = 0.005
 """Issue 12: displacement and acceleration within 0.5 %."""
+
+
+def sets_aside(ratio: str = "0.03"):
+    """The check says it sets the bridge file's own damping ratio aside (the paper's decks give
+    3 %, Table 6.6 1 % for prestressed concrete from 20 m)."""
+    return pytest.warns(
+        RailbridgeWarning, match=f"not the bridge file's own damping_ratio = {ratio}"
+    )
 
 
 def test_table_6_6_damping():
@@ -98,7 +106,8 @@ def test_the_check_passage_equals_an_exact_modal_superposition(rows, count):
 
 def test_check_bridge_reports_the_governing_train(paper_deck):
     bridge = paper_deck[0]
-    check = check_bridge(bridge, 250 / 3.6, speed_step=30 / 3.6, trains=[hslm_a(1), hslm_a(4)])
+    with sets_aside():
+        check = check_bridge(bridge, 250 / 3.6, speed_step=30 / 3.6, trains=[hslm_a(1), hslm_a(4)])
     summary = check.summary()
     assert summary["dynamic_analysis_required"] is True
     assert summary["damping_ratio"] == pytest.approx(0.010)  # prestressed, 36 m: no dzeta
@@ -154,7 +163,7 @@ def test_a_bridge_too_large_to_analyse_is_refused_before_any_work(paper_deck):
     with pytest.warns(RailbridgeWarning, match="outside the usual range"):
         geometry = dataclasses.replace(bridge.geometry, number_of_elements=20_000)
     big = dataclasses.replace(bridge, geometry=geometry)
-    with pytest.raises(ParameterError, match=r"eigen-analysis would need about .* GiB"):
+    with sets_aside(), pytest.raises(ParameterError, match=r"eigen-analysis would need about"):
         check_bridge(big, 300 / 3.6)
 
 
@@ -176,8 +185,10 @@ def test_the_check_resumes_from_its_store(tmp_path):
     # a check that stored one train, asked again for two, reads the first and computes the
     # second; both equal a check without a store (the record holds the numbers exactly)
     bridge = load_bridge("box-girder-36m")
-    options = {"speed_step": 25 / 3.6}
     store = tmp_path / "trains"
+    # the file's 3 % (no warning); one process: the deck's eigen-solution differs by about
+    # 1e-7 between one BLAS thread (a pool's worker) and two (this process)
+    options = {"speed_step": 25 / 3.6, "damping_ratio": "file", "processes": 1}
     check_bridge(bridge, 300 / 3.6, trains=[hslm_a(3)], store=store, **options)
     assert len(list(store.glob("*.json"))) == 1
     lines: list[str] = []
@@ -279,6 +290,7 @@ def test_the_vehicle_trains_run_on_the_pool_and_resume_from_the_store(tmp_path):
         vehicle_speed_step=40 / 3.6,
         processes=2,
         store=tmp_path / "store",
+        damping_ratio="file",
     )
     lines: list[str] = []
     first = check_bridge(
@@ -311,7 +323,8 @@ def test_table_6_4_asks_for_hslm_b_under_7_m():
         check_bridge(bridge, 250 / 3.6, hslm_b=(10, 0.0))
     with pytest.raises(ParameterError, match=r"hslm_b must be \(N \[-\], d \[m\]\)"):
         check_bridge(bridge, 250 / 3.6, hslm_b=10)
-    check = check_bridge(bridge, 250 / 3.6, speed_step=40 / 3.6, hslm_b=(10, 3.0))
+    with sets_aside():
+        check = check_bridge(bridge, 250 / 3.6, speed_step=40 / 3.6, hslm_b=(10, 3.0))
     summary = check.summary()
     assert list(summary["trains"]) == ["HSLM-B (N = 10, d = 3 m)"]
     assert summary["hslm"]["models"] == ["HSLM-B"] and summary["hslm"]["complete"]
@@ -322,7 +335,8 @@ def test_table_6_4_asks_for_hslm_b_under_7_m():
     )
     assert np.any(np.abs(sweep.speeds - sweep.resonant_speeds[0]) < 0.5)
     # HSLM-A alone on this span does not cover Table 6.4: the report says so
-    partial = check_bridge(bridge, 250 / 3.6, speed_step=60 / 3.6, trains=[hslm_a(1)])
+    with sets_aside():
+        partial = check_bridge(bridge, 250 / 3.6, speed_step=60 / 3.6, trains=[hslm_a(1)])
     assert partial.summary()["hslm"]["complete"] is False
     assert "do not cover it" in check_report(partial.summary())
 

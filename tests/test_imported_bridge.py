@@ -155,8 +155,10 @@ def test_the_check_on_an_imported_two_span_deck(tmp_path):
     imported = load_bridge(path)
     assert imported.geometry.number_of_spans == 2
     trains = hslm_a_trains()[:1]
-    ours = check_bridge(imported, 160 / 3.6, trains=trains, speed_step=20 / 3.6)
-    theirs = check_bridge(bridge, 160 / 3.6, trains=trains, speed_step=20 / 3.6)
+    options = {"trains": trains, "speed_step": 20 / 3.6, "damping_ratio": 0.015}
+    with pytest.warns(RailbridgeWarning, match="not the bridge file's own damping_ratio = 0.03"):
+        theirs = check_bridge(bridge, 160 / 3.6, **options)
+    ours = check_bridge(imported, 160 / 3.6, **options)  # the modes file's own ratios differ
     assert ours.first_frequency == pytest.approx(theirs.first_frequency, rel=1e-6)
     assert ours.counting_frequency == pytest.approx(theirs.counting_frequency, rel=1e-6)
     np.testing.assert_allclose(ours.sweeps[0].span_static, theirs.sweeps[0].span_static, rtol=2e-3)

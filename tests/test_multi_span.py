@@ -159,7 +159,7 @@ def test_the_check_reads_every_span_and_uses_the_continuous_determinant_length()
     bridge = load_bridge("box-girder-2x18m")
     force = 200e3
     one = AxleTrain("one axle", np.array([0.0]), np.array([force]))
-    check = check_bridge(bridge, 300 / 3.6, speed_step=20 / 3.6, trains=[one])
+    check = check_bridge(bridge, 300 / 3.6, speed_step=20 / 3.6, trains=[one], damping_ratio="file")
     assert check.phi2 == pytest.approx(1.44 / (math.sqrt(1.2 * 18.0) - 0.2) + 0.82)
     assert check.required[0]
     sweep = check.sweeps[0]

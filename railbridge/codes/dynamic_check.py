@@ -28,7 +28,7 @@ from typing import Any
 
 import numpy as np
 
-from ..arguments import choice, number
+from ..arguments import choice
 from ..bridge.beam import BeamModel, beam_model
 from ..bridge.damping import RayleighDamping, rayleigh_coefficients
 from ..bridge.imported import ImportedBridge, ImportedModes
@@ -42,14 +42,12 @@ from ..constants import STANDARD_GRAVITY
 from ..errors import ParameterError
 from ..loads.axle_trains import HSLM_A, AxleTrain, hslm_a_trains, hslm_b
 from ..loads.moving_loads import MovingLoads, constant_force_pairs
-from ..study.executors import LocalPool
+from ..study.executors import LocalPool, local_processes
 from ..study.store import RECORD_FORMAT, ScenarioStore, canonical_json, exudyn_version, plain_inputs
 from ..version import __version__
-from .en1990 import TRACK_FORMS, en1990_acceleration_frequency, en1990_deck_acceleration_limit
+from .check_inputs import CheckDamping, CheckOptions, check_damping_ratio, check_line_speed
+from .en1990 import en1990_acceleration_frequency, en1990_deck_acceleration_limit
 from .en1991 import (
-    BRIDGE_TYPES,
-    en1991_additional_damping,
-    en1991_damping,
     en1991_determinant_length,
     en1991_dynamic_analysis_required,
     en1991_dynamic_irregularity_allowance,
@@ -58,9 +56,15 @@ from .en1991 import (
     en1991_phi3,
     en1991_speed_range,
 )
-from .lm71 import LM71Check, check_options, lm71_check
+from .lm71 import LM71Check, lm71_check
 
-__all__ = ["BridgeCheck", "TrainSweep", "check_bridge", "check_damping", "train_sweep"]
+__all__ = [
+    "BridgeCheck",
+    "TrainSweep",
+    "check_bridge",
+    "check_damping",
+    "train_sweep",
+]
 
 STEPS_PER_PERIOD = 60
 """Steps per period of the counting frequency max(30 Hz, 1.5 n_0, n_3) [-]: a peak read on the
@@ -140,7 +144,8 @@ class BridgeCheck:
     first_frequency, counting_frequency : float
         n_0 and max(30 Hz, 1.5 n_0, n_3) [Hz].
     damping_ratio : float
-        Table 6.6 plus eq. (6.13) [-].
+        The ratio applied [-]: Table 6.6 plus eq. (6.13), given, or the bridge file's
+        (``damping``).
     acceleration_limit : float
         [m/s^2].
     required : tuple of (bool, str)
@@ -159,6 +164,8 @@ class BridgeCheck:
     hslm_set : tuple of (tuple of str, str)
         Table 6.4's HSLM for the bridge (``("HSLM-A",)``, ``("HSLM-B",)`` or both) and the
         reason (:func:`railbridge.codes.en1991.en1991_hslm_set`).
+    damping : CheckDamping or None
+        Where ``damping_ratio`` comes from (:func:`check_damping_ratio`).
     """
 
     bridge: str
@@ -175,6 +182,7 @@ class BridgeCheck:
     lm71: LM71Check | None = None
     vehicle_sweeps: tuple[VehicleTrainSweep, ...] = ()
     hslm_set: tuple[tuple[str, ...], str] = (("HSLM-A",), "")
+    damping: CheckDamping | None = None
 
     def hslm_complete(self) -> bool:
         """Whether the trains run cover Table 6.4's set: the ten HSLM-A, an HSLM-B."""
@@ -206,6 +214,7 @@ class BridgeCheck:
             "first_frequency_hz": self.first_frequency,
             "counting_frequency_hz": self.counting_frequency,
             "damping_ratio": self.damping_ratio,
+            "damping": None if self.damping is None else self.damping.summary(),
             "dynamic_analysis_required": self.required[0],
             "dynamic_analysis_reason": self.required[1],
             "hslm": {
@@ -368,6 +377,50 @@ class VehicleTrainSweep:
         }
 
 
+def _vehicle_scenario(
+    bridge: Bridge | ImportedBridge,
+    train: Any,
+    speed: float,
+    damping: tuple[float, float, float],
+    comfort: str,
+) -> Any:
+    """The scenario of a train of vehicles on the check's bridge at ``speed`` [m/s]: smooth
+    rails, the modal bridge damped as the HSLM sweeps (``damping`` = (ratio [-], n0 [Hz],
+    counting frequency [Hz])), the cars coupled to it (the linear reading of gravity)."""
+    import dataclasses
+
+    from ..bridge.parameters import BridgeDamping
+    from ..parameters.schema import Meta
+    from ..scenario import Conditions, ModelNames, PassageOptions, QuasiStaticOptions, Scenario
+    from ..track.irregularities import load_irregularities
+    from ..vehicles.run_options import RunOptions
+
+    ratio, first, counting = damping
+    if isinstance(bridge, ImportedBridge):
+        deck = dataclasses.replace(
+            bridge, modes=dataclasses.replace(bridge.modes, damping_ratio=ratio)
+        )
+    else:
+        deck = dataclasses.replace(
+            bridge,
+            damping=BridgeDamping(
+                damping_ratio=ratio, frequencies=(first, counting), reference="frequencies"
+            ),
+        )
+    return Scenario(
+        meta=Meta(name=f"{bridge.meta.name} check: {train.meta.name}", source="railbridge check"),
+        names=ModelNames(bridge=bridge.meta.name, train=train.meta.name, irregularities="none"),
+        conditions=Conditions(speed=speed, gravity=STANDARD_GRAVITY),
+        vehicle_run=RunOptions(),
+        # coupled: on smooth rails a car feels nothing on a rigid deck, its comfort is the deck's
+        passage=PassageOptions(bridge_model="modal", interaction="coupled"),
+        quasi_static=QuasiStaticOptions(comfort=comfort),
+        bridge=deck,
+        train=train,
+        irregularities=load_irregularities("none"),
+    )
+
+
 def vehicle_train_sweep(
     bridge: Bridge | ImportedBridge,
     train: Any,
@@ -380,56 +433,23 @@ def vehicle_train_sweep(
     comfort: str = "very good",
     progress: Callable[[str], None] | None = None,
 ) -> VehicleTrainSweep:
-    """A train of vehicle models over ``speeds`` on the bridge, smooth rails, the check's
+    """A train of vehicle models over ``speeds`` [m/s] on the bridge, smooth rails, the check's
     damping (our beam: Rayleigh at n0 and the counting frequency with ``damping_ratio``, as
     the HSLM sweeps; imported modes: ``damping_ratio`` on every mode), the modal bridge, the cars
     coupled to it (the linear reading of gravity); one scenario a speed
     (:class:`VehicleTrainSweep`)."""
-    import dataclasses
-
     from ..analysis import run_scenario, span_deflections
-    from ..bridge.parameters import BridgeDamping
-    from ..parameters.schema import Meta
-    from ..scenario import Conditions, ModelNames, PassageOptions, QuasiStaticOptions, Scenario
-    from ..track.irregularities import load_irregularities
-    from ..vehicles.run_options import RunOptions
     from .en1990 import en1990_comfort_levels
 
     levels = en1990_comfort_levels()
     choice("comfort", comfort, tuple(levels))
-    if isinstance(bridge, ImportedBridge):
-        deck = dataclasses.replace(
-            bridge, modes=dataclasses.replace(bridge.modes, damping_ratio=damping_ratio)
-        )
-    else:
-        deck = dataclasses.replace(
-            bridge,
-            damping=BridgeDamping(
-                damping_ratio=damping_ratio,
-                frequencies=(first_frequency, counting_frequency),
-                reference="frequencies",
-            ),
-        )
-    scenario = Scenario(
-        meta=Meta(name=f"{bridge.meta.name} check: {train.meta.name}", source="railbridge check"),
-        names=ModelNames(bridge=bridge.meta.name, train=train.meta.name, irregularities="none"),
-        conditions=Conditions(speed=float(speeds[0]), gravity=STANDARD_GRAVITY),
-        vehicle_run=RunOptions(),
-        # coupled: on smooth rails a car feels nothing on a rigid deck, its comfort is the deck's
-        passage=PassageOptions(bridge_model="modal", interaction="coupled"),
-        quasi_static=QuasiStaticOptions(comfort=comfort),
-        bridge=deck,
-        train=train,
-        irregularities=load_irregularities("none"),
-    )
+    damping = (damping_ratio, first_frequency, counting_frequency)
     accelerations, displacements, carbody = [], [], []
     for speed in speeds:
-        case = dataclasses.replace(
-            scenario, conditions=dataclasses.replace(scenario.conditions, speed=float(speed))
-        )
+        case = _vehicle_scenario(bridge, train, float(speed), damping, comfort)
         run = run_scenario(case, envelopes=False)
         accelerations.append(run.passage.deck_acceleration.peak)
-        spans = span_deflections(deck, run.beam, run.response, single=True)
+        spans = span_deflections(case.bridge, run.beam, run.response, single=True)
         displacements.append([float(np.max(-history)) for history, _ in spans])
         value = run.carbody_acceleration
         carbody.append(math.nan if value is None else float(value))
@@ -664,7 +684,7 @@ def _sweeps(
         for index in todo:
             finished(index, train_sweep(tasks[index]))
     else:
-        pool = LocalPool(min(processes, len(todo)))
+        pool = LocalPool(min(processes, len(todo)), f"check_bridge(processes={processes})")
         try:
             handles = {pool.submit(train_sweep, tasks[i], str(i)): i for i in todo}
             for handle, result, error in pool.completed(list(handles)):
@@ -683,146 +703,100 @@ def _hslm_b_train(value: Any) -> AxleTrain:
     return hslm_b(*value)
 
 
-def check_bridge(
+def _trains_to_run(
     bridge: Bridge | ImportedBridge,
-    line_speed: float,
-    *,
-    speed_step: float = 1.0 / 3.6,
-    trains: Sequence[AxleTrain] | None = None,
-    bridge_type: str = "prestressed concrete",
-    track: str = "ballasted",
-    damping_ratio: float | None = None,
-    processes: int = 1,
-    progress: Callable[[str], None] | None = None,
-    store: ScenarioStore | str | Path | None = None,
-    alpha: float = 1.0,
-    maintenance: str = "standard",
-    vehicle_trains: Sequence[Any] = (),
-    vehicle_speed_step: float = 10.0 / 3.6,
-    comfort: str = "very good",
-    hslm_b: tuple[int, float] | None = None,
-) -> BridgeCheck:
-    """Every train (Table 6.4's HSLM by default) over the speed range of EN 1991-2 6.4.6.2.
-
-    Parameters
-    ----------
-    bridge : Bridge
-    line_speed : float
-        The maximum line speed [m/s].
-    speed_step : float
-        [m/s] (1 km/h by default), four times finer near the resonant speeds.
-    trains : sequence of AxleTrain, optional
-        The trains to run; by default Table 6.4's (:func:`railbridge.codes.en1991.en1991_hslm_set`):
-        the ten HSLM-A, or HSLM-B for a simply supported span under 7 m (then ``hslm_b`` is
-        required).
-    hslm_b : (int, float), optional
-        HSLM-B's N [-] and d [m], read from the standard's figure for the span: its train is
-        run beside the others (:func:`railbridge.loads.axle_trains.hslm_b`).
-    bridge_type : str
-        For the damping of Table 6.6 (:data:`railbridge.codes.en1991.BRIDGE_TYPES`).
-    track : {"ballasted", "direct"}
-        For the acceleration limit.
-    damping_ratio : float, optional
-        Overrides Table 6.6 and eq. (6.13) [-].
-    processes : int
-        Trains in parallel [-].
-    progress : callable, optional
-        Receives a line per train.
-    store : ScenarioStore or path, optional
-        The study store of the trains' sweeps (a folder): a train already there (same bridge,
-        train, speeds, damping and versions) is read, not computed; each finished train is
-        stored, so an interrupted check resumes.
-    alpha : float
-        LM71's classification factor (EN 1991-2 6.3.2(3)) for the static checks [-].
-    maintenance : {"careful", "standard"}
-        The track's maintenance, for the static checks' Phi (Phi_2 or Phi_3).
-    vehicle_trains : sequence of Train
-        Trains of vehicle models run with their dynamics over the speed range in
-        ``vehicle_speed_step`` [m/s] (:func:`vehicle_train_sweep`; sequential, one scenario a
-        speed), with the passenger comfort at the ``comfort`` level.
-    """
-    choice("bridge_type", bridge_type, BRIDGE_TYPES)
-    choice("track", track, TRACK_FORMS)
-    line = number("line_speed", line_speed, "m/s", "positive")
-    alpha = check_options(alpha, maintenance)  # the static checks' options, before any work
-    from .en1990 import en1990_comfort_levels
-
-    choice("comfort", comfort, tuple(en1990_comfort_levels()))
-    vehicle_step = number("vehicle_speed_step", vehicle_speed_step, "m/s", "positive")
+    trains: Sequence[AxleTrain] | None,
+    hslm_b: tuple[int, float] | None,
+) -> tuple[tuple[AxleTrain, ...], tuple[tuple[str, ...], str]]:
+    """The axle trains of the check (``trains``, by default Table 6.4's set, with HSLM-B when
+    ``hslm_b`` is given) and Table 6.4's set with its reason."""
     geometry = bridge.geometry
     extra = () if hslm_b is None else (_hslm_b_train(hslm_b),)
     hslm_set = en1991_hslm_set(geometry.span_lengths, continuous=geometry.continuous_spans)
-    if trains is None:
-        if "HSLM-B" in hslm_set[0] and not extra:
-            raise ParameterError(
-                f"bridge {bridge.meta.name!r}: {hslm_set[1]}: give hslm_b = (N, d) [-, m] "
-                "(the check's --hslm-b N:d), read from EN 1991-2 for the span, or the trains "
-                "to run"
-            )
-        trains = (hslm_a_trains() if "HSLM-A" in hslm_set[0] else ()) + extra
-    else:
-        trains = (*trains, *extra)
-    # Table 6.6 and eq. (6.13) by span: the longest of several (the lowest damping)
-    span = max(geometry.span_lengths)
-    supports = geometry.support_positions
-    middles = [(a + b) / 2 for a, b in zip(supports[:-1], supports[1:], strict=True)]
-    ratio = (
-        en1991_damping(bridge_type, span) + en1991_additional_damping(span)
-        if damping_ratio is None
-        else number("damping_ratio", damping_ratio, "-", "fraction")
-    )
-    model: BeamModel | ImportedModes
+    if trains is not None:
+        return (*trains, *extra), hslm_set
+    if "HSLM-B" in hslm_set[0] and not extra:
+        raise ParameterError(
+            f"bridge {bridge.meta.name!r}: {hslm_set[1]}: give hslm_b = (N, d) [-, m] "
+            "(the check's --hslm-b N:d), read from EN 1991-2 for the span, or the trains "
+            "to run"
+        )
+    return (hslm_a_trains() if "HSLM-A" in hslm_set[0] else ()) + extra, hslm_set
+
+
+def _deck_model(
+    bridge: Bridge | ImportedBridge, ratio: float
+) -> tuple[BeamModel | ImportedModes, Any, float, float]:
+    """The deck the trains cross, its damping, n_0 and the counting frequency [Hz]: a beam's
+    model with Rayleigh damping (:func:`check_damping`), or imported modes each damped with
+    ``ratio`` (no Rayleigh fit needed)."""
     if isinstance(bridge, ImportedBridge):
-        # each mode damped with the code's ratio (no Rayleigh fit needed)
         model = bridge.deck
         counting = model.counting_frequency  # refuses a file without a vertical mode
         first = float(model.frequencies[model.vertical_modes][0])
-        damping = np.full(model.number_of_modes, ratio)
-    else:
-        check_eigen_analysis(bridge, where=f"bridge {bridge.meta.name!r}")
-        model = beam_model(bridge)
-        damping, first, counting = check_damping(model, ratio)
-    # the static checks first: a bad alpha refused before the trains' sweeps
-    lm71 = lm71_check(bridge, line, alpha=alpha, maintenance=maintenance)
-    tasks = []
+        return model, np.full(model.number_of_modes, ratio), first, counting
+    check_eigen_analysis(bridge, where=f"bridge {bridge.meta.name!r}")
+    beam = beam_model(bridge)
+    damping, first, counting = check_damping(beam, ratio)
+    return beam, damping, first, counting
+
+
+def _sweep_tasks(
+    bridge: Bridge | ImportedBridge,
+    deck: tuple[BeamModel | ImportedModes, Any, float, float],
+    trains: Sequence[AxleTrain],
+    vehicle_trains: Sequence[Any],
+    line: float,
+    settings: CheckOptions,
+    ratio: float,
+) -> list[tuple[Any, ...]]:
+    """The task of each train's sweep (:func:`train_sweep`): the axle trains' over the speed
+    range refined around their resonant speeds, then the vehicle trains'."""
+    model, damping, first, counting = deck
+    geometry = bridge.geometry
+    supports = geometry.support_positions
+    middles = [(a + b) / 2 for a, b in zip(supports[:-1], supports[1:], strict=True)]
+    tasks: list[tuple[Any, ...]] = []
     for train in trains:
         resonant = train.resonant_speeds(first, RESONANCE_ORDERS)
-        speeds = en1991_speed_range(line, step=speed_step, resonant_speeds=resonant)
-        tasks.append(
-            (
-                model,
-                train,
-                speeds,
-                damping,
-                counting,
-                geometry.track_eccentricity,
-                resonant,
-                middles,
-            )
-        )
-    if store is not None and not isinstance(store, ScenarioStore):
-        store = ScenarioStore(store)
-    vehicle_speeds = en1991_speed_range(line, step=vehicle_step)
+        grid = en1991_speed_range(line, step=settings.speed_step, resonant_speeds=resonant)
+        eccentricity = geometry.track_eccentricity
+        tasks.append((model, train, grid, damping, counting, eccentricity, resonant, middles))
+    vehicle_speeds = en1991_speed_range(line, step=settings.vehicle_speed_step)
+    comfort = settings.comfort
     tasks += [
         (VEHICLES, bridge, train, vehicle_speeds, ratio, first, counting, line, comfort)
         for train in vehicle_trains
     ]
-    every = _sweeps(bridge, tasks, processes, progress, store)
-    sweeps = [sweep for sweep in every if isinstance(sweep, TrainSweep)]
-    vehicle_sweeps = tuple(sweep for sweep in every if isinstance(sweep, VehicleTrainSweep))
-    # Table 6.2, 5.1 and 5.2; a chain of simply supported decks: its longest deck's span (the
-    # smallest Phi: the comparison with 1 + phi'_dyn on the safe side)
+    return tasks
+
+
+def _bridge_check(
+    bridge: Bridge | ImportedBridge,
+    line: float,
+    deck: tuple[Any, Any, float, float],
+    damping: CheckDamping,
+    track: str,
+    every: list[TrainSweep | VehicleTrainSweep],
+    lm71: LM71Check,
+    hslm_set: tuple[tuple[str, ...], str],
+) -> BridgeCheck:
+    """The check's result from its sweeps: Figure 6.9's answer, Phi_2 and Phi_3 (6.4.5.2) and
+    phi''/2 at the determinant length (Table 6.2, 5.1 and 5.2; a chain of simply supported
+    decks: its longest deck's span, the smallest Phi, the comparison with 1 + phi'_dyn on the
+    safe side), the acceleration limit of EN 1990 A2.4.4.2.1."""
+    _, _, first, counting = deck
+    geometry = bridge.geometry
+    span = max(geometry.span_lengths)
     determinant = (
-        en1991_determinant_length(geometry.span_lengths)
-        if geometry.continuous_spans
-        else max(geometry.span_lengths)
+        en1991_determinant_length(geometry.span_lengths) if geometry.continuous_spans else span
     )
     return BridgeCheck(
         bridge=bridge.meta.name,
         line_speed=line,
         first_frequency=first,
         counting_frequency=counting,
-        damping_ratio=ratio,
+        damping_ratio=damping.ratio,
         acceleration_limit=en1990_deck_acceleration_limit(track),
         required=en1991_dynamic_analysis_required(
             line, span, first, continuous=geometry.continuous_spans
@@ -830,8 +804,72 @@ def check_bridge(
         phi2=en1991_phi2(determinant),
         phi3=en1991_phi3(determinant),
         irregularity_allowance=en1991_dynamic_irregularity_allowance(determinant, first),
-        sweeps=tuple(sweeps),
+        sweeps=tuple(sweep for sweep in every if isinstance(sweep, TrainSweep)),
         lm71=lm71,
-        vehicle_sweeps=vehicle_sweeps,
+        vehicle_sweeps=tuple(sweep for sweep in every if isinstance(sweep, VehicleTrainSweep)),
         hslm_set=hslm_set,
+        damping=damping,
     )
+
+
+def check_bridge(
+    bridge: Bridge | ImportedBridge,
+    line_speed: float,
+    *,
+    trains: Sequence[AxleTrain] | None = None,
+    vehicle_trains: Sequence[Any] = (),
+    processes: int | None = None,
+    progress: Callable[[str], None] | None = None,
+    store: ScenarioStore | str | Path | None = None,
+    **options: Any,
+) -> BridgeCheck:
+    """EN 1991-2 6.4.6 check of a bridge at ``line_speed`` in m/s (not km/h: 300 km/h is 83.3).
+
+    Every train (Table 6.4's HSLM by default) over the speed range of 6.4.6.2, the static
+    checks under LM71, on local processes: from a script, under ``if __name__ == "__main__":``
+    (or ``processes=1``). :func:`railbridge.write_check` writes the command's folder.
+
+    Parameters
+    ----------
+    bridge : Bridge or ImportedBridge
+    line_speed : float
+        The maximum line speed [m/s], at most 150 m/s (a larger value is refused as km/h).
+    trains : sequence of AxleTrain, optional
+        By default Table 6.4's (:func:`railbridge.codes.en1991.en1991_hslm_set`): the ten
+        HSLM-A, or HSLM-B for a simply supported span under 7 m (its N and d as ``hslm_b``).
+    vehicle_trains : sequence of Train
+        Trains of vehicle models run with their dynamics (:func:`vehicle_train_sweep`).
+    processes : int, optional
+        Trains in parallel [-]; all cores (``os.cpu_count()``) when None.
+    progress : callable, optional
+        Receives a line per train.
+    store : ScenarioStore or path, optional
+        The trains' store (a folder): a train there is read, each finished one stored.
+    **options
+        The keywords of :class:`~railbridge.codes.check_inputs.CheckOptions`, with their units
+        and defaults: ``speed_step`` [m/s], ``bridge_type``, ``track``, ``damping_ratio``
+        [-] or "table" or "file", ``alpha`` [-], ``maintenance``, ``vehicle_speed_step``
+        [m/s], ``comfort``, ``hslm_b``.
+
+    Returns
+    -------
+    BridgeCheck
+
+    Raises
+    ------
+    ParameterError
+        A bad option (named, with its value and unit), before any work.
+    RailbridgeError
+        On several processes, called from a script's top level without the main guard.
+    """
+    settings = CheckOptions.of(options)
+    line = check_line_speed(line_speed)
+    count = local_processes(processes)
+    trains, hslm_set = _trains_to_run(bridge, trains, settings.hslm_b)
+    damping = check_damping_ratio(bridge, settings.damping_ratio, settings.bridge_type)
+    deck = _deck_model(bridge, damping.ratio)
+    lm71 = lm71_check(bridge, line, alpha=settings.alpha, maintenance=settings.maintenance)
+    tasks = _sweep_tasks(bridge, deck, trains, vehicle_trains, line, settings, damping.ratio)
+    store = ScenarioStore(store) if isinstance(store, str | Path) else store
+    every = _sweeps(bridge, tasks, count, progress, store)
+    return _bridge_check(bridge, line, deck, damping, settings.track, every, lm71, hslm_set)

@@ -19,6 +19,8 @@ The ``railbridge`` command draws two of the figures in a fork of its process mea
 from __future__ import annotations
 
 import math
+import os
+import shutil
 import warnings
 from pathlib import Path
 from typing import Any
@@ -30,11 +32,15 @@ from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
 
 __all__ = [
+    "CHECK_FILES",
+    "CHECK_STORE",
     "check_report",
+    "format_check",
     "format_summary",
     "markdown_report",
     "published_column",
     "summarise",
+    "write_check",
     "write_report",
     "write_results",
 ]
@@ -533,6 +539,17 @@ def _hslm_lines(hslm: dict[str, Any] | None) -> list[str]:
     return [f"Trains: {hslm['reason']} ({hslm['clause']}); {covered}.", ""]
 
 
+def _damping_text(summary: dict[str, Any]) -> str:
+    """The check's damping and where it comes from (a summary written before the source was
+    recorded: the ratio alone)."""
+    damping = summary.get("damping")
+    if not damping:
+        return f"{100 * summary['damping_ratio']:.3g} %"
+    aside = damping.get("file_ratio_set_aside")
+    note = f"; the bridge file's own {100 * damping['file_ratio']:.3g} % set aside" if aside else ""
+    return f"{damping['text']}{note}"
+
+
 def check_report(summary: dict[str, Any]) -> str:
     """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
     (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
@@ -548,7 +565,7 @@ def check_report(summary: dict[str, Any]) -> str:
         "frequency n0 = "
         f"{summary['first_frequency_hz']:.4g} Hz; modes counted to "
         f"{summary['counting_frequency_hz']:.4g} Hz (EN 1990 A2.4.4.2.1); damping "
-        f"{100 * summary['damping_ratio']:.3g} % (EN 1991-2 Table 6.6, eq. 6.13).",
+        f"{_damping_text(summary)}.",
         "",
         f"Is a dynamic analysis required? {summary['dynamic_analysis_reason']}.",
         "",
@@ -636,4 +653,95 @@ def check_report(summary: dict[str, Any]) -> str:
                 f"{comfort['limit_m_s2']:g} ({comfort['level']}) | {verdict} |"
             )
     lines += ["", "![acceleration and deflection against speed](check.png)", ""]
+    return "\n".join(lines)
+
+
+CHECK_FILES = ("check.md", "check.json", "check.png")
+"""The files of an EN 1991-2 check's folder, beside its trains' store."""
+
+CHECK_STORE = "trains"
+"""The subfolder of a check's folder holding each finished train's sweep (the study store): a
+check interrupted resumes with the trains it finished, and a rerun with the same inputs reads
+them."""
+
+
+def write_check(check: Any, folder: str | Path, *, store: Any = None) -> dict[str, Any]:
+    """Write the folder of an EN 1991-2 check, the same files as ``railbridge check``.
+
+    ``check.md`` (:func:`check_report`), ``check.json`` (the check's summary), ``check.png``
+    (:func:`railbridge.output.study_figures.plot_bridge_check`) and ``trains/``, the trains'
+    store: a rerun of the check with ``store=folder / "trains"`` reads the trains from it.
+
+    Parameters
+    ----------
+    check : BridgeCheck
+        From :func:`railbridge.codes.dynamic_check.check_bridge`.
+    folder : str or Path
+        The folder, written whole (a hidden sibling renamed onto it at the end,
+        :func:`railbridge.io.atomic_folder`), replacing what was there; a failure leaves it as
+        it was.
+    store : str or Path or ScenarioStore, optional
+        The store the check was run with (its ``store``), copied into ``folder / "trains"``;
+        by default ``folder / "trains"`` itself, kept (``check_bridge(..., store=folder /
+        "trains")``, as the command runs it).
+
+    Returns
+    -------
+    dict
+        The check's summary (what ``check.json`` holds).
+    """
+    from .study_figures import plot_bridge_check
+
+    folder = Path(folder)
+    summary = check.summary()
+    kept = folder / CHECK_STORE
+    source = None if store is None else Path(getattr(store, "folder", store))
+    with atomic_folder(folder) as partial:
+        plot_bridge_check(check, partial / "check.png")
+        write_json(partial / "check.json", summary)
+        write_text(partial / "check.md", check_report(summary))
+        if source is not None and source.is_dir() and source.resolve() != kept.resolve():
+            shutil.copytree(source, partial / CHECK_STORE)
+        elif kept.is_dir():
+            # last: the trains' store goes with the new folder
+            os.replace(kept, partial / CHECK_STORE)
+    return summary
+
+
+def format_check(summary: dict[str, Any]) -> str:
+    """Plain-text summary of an EN 1991-2 check (what ``railbridge check`` prints), from its
+    summary (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`)."""
+    acceleration = summary["deck_acceleration"]
+    lines = [
+        f"dynamic analysis: {summary['dynamic_analysis_reason']}",
+        f"damping: {_damping_text(summary)}",
+        f"deck acceleration: max {acceleration['max_m_s2']:.3f} m/s^2 ({acceleration['train']} "
+        f"at {acceleration['speed_kmh']:.1f} km/h), limit {acceleration['limit_m_s2']:g} m/s^2: "
+        f"{'passes' if acceleration['passes'] else 'FAILS'} ({acceleration['clause']})",
+    ]
+    for name, row in summary["trains"].items():
+        lines.append(
+            f"  {name:<9} a max {row['max_acceleration_m_s2']:7.3f} m/s^2 at "
+            f"{row['speed_at_max_acceleration_kmh']:6.1f} km/h; phi'dyn "
+            f"{row['phi_dynamic']:.3f} (1 + phi'dyn {'>' if row['exceeds_phi2'] else '<='} "
+            f"Phi2 = {summary['phi2']:.3f})"
+        )
+    lm71 = summary["lm71"]
+    deflection, twist = lm71["deflection"], lm71["twist"]
+    lines.append(
+        f"LM71 x {lm71['alpha']:g} x Phi: deflection "
+        f"{'passes' if deflection['passes'] else 'FAILS'}"
+        f" (max {1e3 * max(deflection['max_m']):.2f} mm), twist {twist['max_mm_per_3m']:.3f} "
+        f"mm/3 m (limit {twist['limit_mm_per_3m']:g}): {'passes' if twist['passes'] else 'FAILS'}"
+    )
+    for name, row in summary["vehicle_trains"].items():
+        comfort = row["comfort"]
+        carbody = comfort["max_carbody_acceleration_m_s2"]
+        verdict = {None: "n/a", True: "passes", False: "FAILS"}[comfort["passes"]]
+        lines.append(
+            f"  {name} (vehicle dynamics, coupled): a max {row['max_acceleration_m_s2']:.3f} "
+            f"m/s^2 at {row['speed_at_max_acceleration_kmh']:.1f} km/h; carbody "
+            f"{'n/a' if carbody is None else f'{carbody:.3f}'} m/s^2, {comfort['level']} "
+            f"<= {comfort['limit_m_s2']:g}: {verdict}"
+        )
     return "\n".join(lines)

@@ -3,26 +3,42 @@
 Both take the same top-level function and its argument, and yield results as they finish; the
 function is pure (its result depends only on its argument), so a table does not depend on where
 its rows were computed. The local pool starts its processes with ``spawn`` (no fork of a process
-that may hold threads). Dask is an optional extra (``pip install 'railbridge[distributed]'``),
-imported only when a scheduler address is given.
+that may hold threads): each worker imports the calling script again, so a script must make its
+call under ``if __name__ == "__main__":`` (Python's "safe importing of the main module",
+:mod:`multiprocessing`); :class:`LocalPool` refuses a call that is not. Dask is an optional extra
+(``pip install 'railbridge[distributed]'``), imported only when a scheduler address is given.
 """
 
 from __future__ import annotations
 
+import ast
 import atexit
 import contextlib
 import gc
+import importlib.util
 import multiprocessing
+import multiprocessing.spawn
 import os
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
+from pathlib import Path
 from typing import Any, Protocol
 
-from ..errors import ParameterError
+from ..errors import ParameterError, RailbridgeError
 
-__all__ = ["DaskPool", "LocalPool", "Pool", "open_pool"]
+__all__ = [
+    "DaskPool",
+    "LocalPool",
+    "Pool",
+    "check_main_guard",
+    "default_processes",
+    "local_processes",
+    "open_pool",
+]
 
 START_METHOD = "spawn"
 """How the local pool starts its processes."""
@@ -80,15 +96,124 @@ def start_worker(parent: int) -> None:
 
 
 def default_processes() -> int:
-    """All cores: ``os.cpu_count()`` (1 if unknown)."""
+    """All cores: ``os.cpu_count()`` (1 if unknown): the default of every command and function
+    that runs on local processes (the studies, the EN 1991-2 check)."""
     return os.cpu_count() or 1
 
 
-class LocalPool:
-    """A :class:`concurrent.futures.ProcessPoolExecutor` of ``processes`` processes."""
+def local_processes(processes: int | None) -> int:
+    """The number of local processes: ``processes``, or :func:`default_processes` when None.
 
-    def __init__(self, processes: int) -> None:
+    Raises
+    ------
+    ParameterError
+        If ``processes`` is not an integer >= 1.
+    """
+    count = default_processes() if processes is None else processes
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise ParameterError(f"processes must be an integer >= 1 [-], got {processes!r}")
+    return count
+
+
+GUARD_ADVICE = (
+    'put the call under `if __name__ == "__main__":` (the worker processes are spawned: each '
+    "imports the script again, and would run the call again), or pass processes=1"
+)
+"""What to do about a pool started from a script's top level."""
+
+
+def _main_script() -> Path | None:
+    """The file a spawned worker runs again as its ``__mp_main__`` (None: none, an interactive
+    session or ``python -c``)."""
+    data = multiprocessing.spawn.get_preparation_data("railbridge-check")
+    if "init_main_from_path" in data:
+        return Path(data["init_main_from_path"]).resolve()
+    if "init_main_from_name" in data:
+        spec = importlib.util.find_spec(data["init_main_from_name"])
+        if spec is not None and spec.origin:
+            return Path(spec.origin).resolve()
+    return None
+
+
+def _guarded_lines(source: str) -> list[tuple[int, int]]:
+    """The line ranges of the bodies of ``if __name__ == "__main__":`` at a module's top level."""
+    ranges = []
+    for node in ast.parse(source).body:
+        test = node.test if isinstance(node, ast.If) else None
+        if (
+            isinstance(test, ast.Compare)
+            and isinstance(test.left, ast.Name)
+            and test.left.id == "__name__"
+            and len(test.comparators) == 1
+            and isinstance(test.comparators[0], ast.Constant)
+            and test.comparators[0].value == "__main__"
+        ):
+            ranges.append((node.body[0].lineno, node.body[-1].end_lineno or node.lineno))
+    return ranges
+
+
+def check_main_guard(what: str = "the local pool") -> None:
+    """Refuse to start spawned workers from a script's top level without the main guard.
+
+    A spawned worker imports the script that started it again (as ``__mp_main__``); a call at
+    the script's top level, outside ``if __name__ == "__main__":``, would run again in every
+    worker, which :mod:`multiprocessing` refuses, and the pool would break
+    (``BrokenProcessPool``). Checked from the calling frames: the script's module-level frame
+    and the line it is at.
+
+    Parameters
+    ----------
+    what : str
+        The call, for the message (``"check_bridge(processes=2)"``).
+
+    Raises
+    ------
+    RailbridgeError
+        Naming the script and its line, and saying what to do.
+    """
+    script = _main_script()
+    if script is None:
+        return
+    frame = sys._getframe(1)
+    while frame is not None:
+        code = frame.f_code
+        if code.co_name == "<module>" and Path(code.co_filename).resolve() == script:
+            line = frame.f_lineno
+            try:
+                ranges = _guarded_lines(script.read_text(encoding="utf-8"))
+            except (OSError, SyntaxError, UnicodeDecodeError, ValueError):
+                return  # the script cannot be read back: nothing to tell
+            if not any(first <= line <= last for first, last in ranges):
+                raise RailbridgeError(
+                    f"{what} is called from line {line} of {script}, at the script's top "
+                    f"level: {GUARD_ADVICE}"
+                )
+            return
+        frame = frame.f_back
+
+
+class LocalPool:
+    """A :class:`concurrent.futures.ProcessPoolExecutor` of ``processes`` processes.
+
+    Parameters
+    ----------
+    processes : int
+        The worker processes [-], >= 1.
+    what : str
+        The call that starts the pool, for the messages.
+
+    Raises
+    ------
+    RailbridgeError
+        From a script's top level, outside ``if __name__ == "__main__":``
+        (:func:`check_main_guard`); a worker that dies (``BrokenProcessPool``) is reported by
+        :meth:`completed` as a :class:`~railbridge.errors.RailbridgeError` saying the same.
+    """
+
+    def __init__(self, processes: int, what: str = "the local pool") -> None:
+        check_main_guard(what)
         self.processes = processes
+        self.what = what
         self.description = f"{processes} local process(es)"
         # spawned workers inherit the environment when they start (on submit): it must name one
         # BLAS thread before they import numpy, and is restored when the pool closes
@@ -109,6 +234,12 @@ class LocalPool:
     ) -> Iterator[tuple[Any, Any, BaseException | None]]:
         for future in as_completed(handles):
             error = future.exception()
+            if isinstance(error, BrokenProcessPool):
+                broken = RailbridgeError(
+                    f"{self.what}: a worker process ended abruptly ({error}); from a script, "
+                    f"{GUARD_ADVICE}; else the machine may have run out of memory"
+                )
+                raise broken from error
             yield future, None if error else future.result(), error
 
     def cancel(self, handles: Sequence[Future]) -> None:
@@ -124,8 +255,37 @@ class LocalPool:
                 os.environ[name] = value
 
 
+SCHEDULER_TIMEOUT = 5.0
+"""How long the connection to a Dask scheduler may take [s] (Dask's own default is 30 s): a
+running scheduler answers in milliseconds on a local network and in well under a second across
+the internet, so 5 s leaves a wide margin while a wrong address or a scheduler that is not
+running is told within seconds."""
+
+
+def _connect(distributed: Any, address: str) -> Any:
+    """A ``distributed.Client`` connected to the scheduler at ``address``, or a clear error."""
+    try:
+        return distributed.Client(address, timeout=SCHEDULER_TIMEOUT)
+    except (OSError, TimeoutError, ValueError, TypeError, MemoryError) as error:
+        # OSError: nothing answers (Dask's "Timed out trying to connect"); ValueError, TypeError:
+        # a malformed address; MemoryError: something answered that is not a Dask scheduler
+        raise ParameterError(
+            f"scheduler {address!r}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
+            f"({type(error).__name__}: {error}). Check the address (tcp://host:port, Dask's "
+            "default port 8786), that `dask scheduler` runs there, and that no firewall "
+            "blocks the port"
+        ) from error
+
+
 class DaskPool:
-    """A Dask ``distributed.Client`` connected to a scheduler (or given one)."""
+    """A Dask ``distributed.Client`` connected to a scheduler (or given one).
+
+    Raises
+    ------
+    ParameterError
+        Dask is not installed, or no scheduler answers at the address within
+        :data:`SCHEDULER_TIMEOUT`.
+    """
 
     def __init__(self, scheduler: Any) -> None:
         try:
@@ -140,7 +300,7 @@ class DaskPool:
             self.client = scheduler
             self._owned = False
         elif isinstance(scheduler, str) and scheduler:
-            self.client = distributed.Client(scheduler)
+            self.client = _connect(distributed, scheduler)
             self._owned = True
         else:
             raise ParameterError(
@@ -183,10 +343,7 @@ def open_pool(processes: int | None = None, scheduler: Any = None) -> Iterator[A
     if scheduler is not None:
         pool: LocalPool | DaskPool = DaskPool(scheduler)
     else:
-        count = default_processes() if processes is None else processes
-        if isinstance(count, bool) or not isinstance(count, int) or count < 1:
-            raise ParameterError(f"processes must be an integer >= 1 [-], got {processes!r}")
-        pool = LocalPool(count)
+        pool = LocalPool(local_processes(processes), "a study's local pool")
     finished = False
     try:
         yield pool
