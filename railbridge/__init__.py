@@ -2,6 +2,7 @@
 
 The main entry points: :func:`load_scenario` and :func:`run_scenario` (the chain of a scenario:
 it computes everything, the code assessment included), :func:`write_results` (its results
+folder), :func:`check_bridge` and :func:`write_check` (the EN 1991-2 dynamic check and its
 folder), :func:`reproduce_table4`, :func:`sweep`, :func:`worst_case` and :func:`resonance_map`
 (studies); the parameter loaders; the value objects. Names that need Exudyn load it on first use,
 so that the pure modules import without it.
@@ -28,6 +29,8 @@ _LAZY = {
     "run_scenario": "analysis",
     "assess": "analysis",
     "write_results": "output.report",
+    "check_bridge": "codes.dynamic_check",
+    "write_check": "output.report",
     "write_report": "output.report",
     "reproduce_table4": "paper.table4",
     "sweep": "study",
@@ -56,6 +59,7 @@ __all__ = [
     "__version__",
     "assess",
     "catalogue",
+    "check_bridge",
     "condense",
     "load_bridge",
     "load_irregularities",
@@ -67,6 +71,7 @@ __all__ = [
     "run_scenario",
     "sweep",
     "worst_case",
+    "write_check",
     "write_report",
     "write_results",
 ]

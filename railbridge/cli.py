@@ -97,14 +97,21 @@ def _modes(args: argparse.Namespace) -> int:
         ],
         "rayleigh": {"alpha_1_s": rayleigh.alpha, "beta_s": rayleigh.beta},
     }
-    table = published_reference(vehicle.parameters.meta, "car")
-    if table is not None:
-        comparison = compare_table3(car, deck, table)
+    # the paper's columns only for a file that names its published table ([meta] reference)
+    car_table = published_reference(vehicle.parameters.meta, "car")
+    bridge_table = published_reference(bridge.meta, "bridge")
+    comparison: dict[str, Any] = {}
+    if car_table is not None:
+        comparison.update(compare_table3(car, None, car_table))
+    if bridge_table is not None:
+        comparison.update(compare_table3(None, deck, bridge_table))
+    if comparison:
         summary["table3"] = comparison
         print(format_table3(comparison))
-    else:
+    if car_table is None:
         for row in summary["vehicle_modes"]:
             print(f"vehicle mode {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['label']}")
+    if bridge_table is None:
         for row in summary["bridge_modes"]:
             print(f"bridge mode  {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['name']}")
     print(f"\nRayleigh damping: alpha = {rayleigh.alpha:.5g} 1/s, beta = {rayleigh.beta:.5g} s")

@@ -174,7 +174,11 @@ def test_table4_script_quick(capsys, load_script):
 
 
 def test_benchmark_script_quick(load_script):
-    figures = load_script("benchmark").run(quick=True)
+    from railbridge.errors import RailbridgeWarning
+
+    # the check of the paper's deck as the command runs it: Table 6.6's 1 %, its file's 3 % aside
+    with pytest.warns(RailbridgeWarning, match="not the bridge file's own damping_ratio = 0.03"):
+        figures = load_script("benchmark").run(quick=True)
     for key in ("bridge_steps_per_s", "full_run_s", "railbridge_run_s", "car_steps_per_s"):
         assert figures[key] > 0, key
     assert figures["sweep"]["processes"] >= 1 and figures["sweep"]["all_cores_per_minute"] > 0

@@ -7,6 +7,7 @@ depends on or changes a global backend; each is saved atomically as PNG.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +28,7 @@ __all__ = [
     "plot_histories",
     "plot_vehicle_modes",
     "plot_vehicle_run",
+    "panel_label",
     "save_figure",
     "write_mode_figures",
 ]
@@ -89,6 +91,24 @@ def fixed_margins(
         hspace=hspace / panel_height,
         wspace=wspace / panel_width,
     )
+
+
+PANEL_LABEL_WIDTH = 18
+"""Characters a line of a stacked panel's y label holds: at 7 pt (about 6.5 px a character at
+:data:`DPI`) 18 characters fit the 1.25 in of a history's panel with room to spare."""
+
+
+LABELLED_LEFT = 1.4
+"""The left margin of the stacked panels with wrapped labels [in]: up to four lines of a 7 pt
+label beside tick labels of six characters ("-24000")."""
+
+
+def panel_label(name: str, unit: str | None = None, width: int = PANEL_LABEL_WIDTH) -> str:
+    """A y label wrapped to lines of at most ``width`` characters, the unit in brackets on a
+    line of its own: ``"horizontal bending\nmoment midspan\n[kN m]"`` (a long label on one
+    line runs out of its panel, up and down into its neighbours)."""
+    lines = textwrap.wrap(name, width) or [name]
+    return "\n".join([*lines, *([f"[{unit}]"] if unit is not None else [])])
 
 
 def stacked_panels(figure: Figure, count: int) -> list[Any]:
@@ -288,13 +308,14 @@ def plot_histories(
         axis.plot(time[index], values[index] * scale, "o", color="C3", ms=4)
         if references and name in references:
             axis.axhline(references[name] * scale, color="C3", ls="--", lw=0.8, label="paper")
-            axis.legend(fontsize=7, loc="upper right")
-        axis.set_ylabel(f"{name}\n[{unit}]", fontsize=7)
+            if not any(other.get_legend() for other in axes):  # once: it names the line
+                axis.legend(fontsize=7, loc="upper right")
+        axis.set_ylabel(panel_label(name, unit), fontsize=7)
     axes[-1].set_xlabel("time [s]")
     align_x(axes)
     if title:
         figure.suptitle(title, fontsize=10)
-    fixed_margins(figure, hspace=0.25)
+    fixed_margins(figure, left=LABELLED_LEFT, hspace=0.25)
     return save_figure(figure, path)
 
 
@@ -357,12 +378,12 @@ def plot_envelopes(envelopes: dict[str, np.ndarray], path: str | Path, title: st
     x = envelopes["x"]
     for axis, name in zip(axes, names, strict=True):
         axis.fill_between(x, envelopes[f"{name} min"], envelopes[f"{name} max"], alpha=0.4)
-        axis.set_ylabel(name, fontsize=7)
+        axis.set_ylabel(panel_label(name), fontsize=7)
     axes[-1].set_xlabel("x along the span [m]")
     align_x(axes)
     if title:
         figure.suptitle(title, fontsize=10)
-    fixed_margins(figure, hspace=0.25)
+    fixed_margins(figure, left=LABELLED_LEFT, hspace=0.25)
     return save_figure(figure, path)
 
 

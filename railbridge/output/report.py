@@ -183,18 +183,33 @@ def _imported_section(summary: dict[str, Any]) -> list[str]:
     ]
 
 
+def _has_paper(summary: dict[str, Any]) -> bool:
+    """Whether the run compares with a published column (its scenario names one in ``[meta]
+    reference``): the paper's columns are printed only then."""
+    return any("paper" in row for row in summary["table4"])
+
+
 def format_summary(summary: dict[str, Any]) -> str:
-    """Plain-text table of a summary."""
-    lines = [
-        "diff: (|model| - |paper|) / |paper|; * the signs differ",
-        f"{'result':<36} {'model':>11} {'paper':>11} {'diff':>9}  unit",
-    ]
+    """Plain-text table of a summary (the published column and the differences only where the
+    scenario names its published column)."""
+    paper_columns = _has_paper(summary)
+    if paper_columns:
+        lines = [
+            "diff: (|model| - |paper|) / |paper|; * the signs differ",
+            f"{'result':<36} {'model':>11} {'paper':>11} {'diff':>9}  unit",
+        ]
+    else:
+        lines = [f"{'result':<36} {'maximum':>11}  unit"]
     for row in summary["table4"]:
         factor, unit = display_scale(row["unit"])
+        value = f"{row['result']:<36} {row['value'] * factor:11.1f}"
+        if not paper_columns:
+            lines.append(f"{value}  {unit}")
+            continue
         paper = f"{row['paper'] * factor:11.1f}" if "paper" in row else f"{'':>11}"
         sign = " " if row.get("same_sign", True) else "*"
         diff = f"{100 * row['relative_difference']:+7.1f}%{sign}" if "paper" in row else f"{'':>9}"
-        lines.append(f"{row['result']:<36} {row['value'] * factor:11.1f} {paper} {diff}  {unit}")
+        lines.append(f"{value} {paper} {diff}  {unit}")
     lines.append(
         f"deck vertical acceleration (<= {summary['acceleration_cutoff_hz']:.0f} Hz): "
         f"{summary['deck_vertical_acceleration_max_m_s2']:.3f} m/s^2; mid-span deflection "
@@ -336,6 +351,7 @@ def _maxima_section(run: Any, summary: dict[str, Any], assessed: dict[str, Any])
     scenario = run.scenario
     settings = assessed["quasi_static_settings"]
     imported = "imported_modes" in summary["metadata"]
+    paper_column = _has_paper(summary)
     lines = [
         "## Maxima, quasi-static design and dynamic amplification",
         "",
@@ -350,16 +366,19 @@ def _maxima_section(run: Any, summary: dict[str, Any], assessed: dict[str, Any])
         "coefficient|, the self weight kept out of the ratio (n/a where the static train load "
         "gives none, as for the lateral quantities).",
         "",
-        "| result | dynamic | at train position | paper | quasi-static | amplification |",
-        "|---|---|---|---|---|---|",
+        "| result | dynamic | at train position | "
+        + ("paper | " if paper_column else "")
+        + "quasi-static | amplification |",
+        "|---|---|---|---|---|" + ("---|" if paper_column else ""),
     ]
     for row in summary["table4"]:
         name, unit = row["result"], row["unit"]
         quasi = assessed["quasi_static"][name]
         amplification = assessed["amplification"][name]
+        paper = f"{display(row.get('paper'), unit)} | " if paper_column else ""
         lines.append(
             f"| {name} | {display(row['value'], unit)} | {row['train_position_m']:.1f} m | "
-            f"{display(row.get('paper'), unit)} | {display(quasi['value'], unit)} at "
+            f"{paper}{display(quasi['value'], unit)} at "
             f"{quasi['first_car_position_m']:.1f} m | "
             f"{'n/a' if amplification is None else f'{amplification:.3f}'} |"
         )

@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
 from ..quantities import display_scale
-from .figures import fixed_margins, save_figure
+from .figures import fixed_margins, panel_label, save_figure
 
 __all__ = ["plot_bridge_check", "plot_resonance_map"]
 
@@ -148,6 +148,15 @@ def plot_resonance_map(resonance: Any, folder: str | Path, title: str = "") -> l
     return paths
 
 
+DAMPING_SOURCES = {
+    "table": "EN 1991-2 Table 6.6",
+    "given": "given",
+    "file": "the bridge file's",
+}
+"""How the check's figure names where its damping comes from
+(:class:`railbridge.codes.check_inputs.CheckDamping`'s ``source``)."""
+
+
 def plot_bridge_check(check: Any, path: str | Path) -> Path:
     """The EN 1991-2 check's figure: the peak deck acceleration and the mid-span deflection
     against speed for each train, the acceleration limit, and the first resonant speed
@@ -182,9 +191,11 @@ def plot_bridge_check(check: Any, path: str | Path) -> Path:
     bottom.set_ylabel("mid-span deflection [mm]")
     bottom.set_xlabel("speed [km/h]")
     top.legend(fontsize=6, ncol=4)
+    damping = getattr(check, "damping", None)
+    source = "" if damping is None else f" ({DAMPING_SOURCES.get(damping.source, damping.source)})"
     top.set_title(
         f"{check.bridge}: n0 = {check.first_frequency:.3g} Hz, zeta = "
-        f"{100 * check.damping_ratio:.2g} %, modes to {check.counting_frequency:.3g} Hz "
+        f"{100 * check.damping_ratio:.3g} %{source}, modes to {check.counting_frequency:.3g} Hz "
         f"(dotted: n0 D)",
         fontsize=9,
     )
@@ -220,7 +231,7 @@ def plot_monte_carlo(table: Any, path: str | Path, title: str = "") -> Path:
         axis.plot(count, magnitude, "o", markersize=3, color="0.6", label="sample")
         axis.plot(count, mean, label="running mean")
         axis.plot(count, mean + 1.645 * spread, "--", label="mean + 1.645 sigma")
-        axis.set_ylabel(f"|{name}| [{unit}]", fontsize=7)
+        axis.set_ylabel(panel_label(f"|{name}|", unit, width=24), fontsize=7)
     axes[0].legend(fontsize=7)
     for axis in axes:
         axis.xaxis.set_major_locator(MaxNLocator(integer=True))
