@@ -569,13 +569,12 @@ def _damping_text(summary: dict[str, Any]) -> str:
     return f"{damping['text']}{note}"
 
 
-def check_report(summary: dict[str, Any]) -> str:
-    """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
-    (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
+def _check_head(summary: dict[str, Any]) -> list[str]:
+    """The check's speeds, frequencies, damping, Figure 6.9's answer and the governing rows."""
     acceleration = summary["deck_acceleration"]
     deflection = summary["midspan_deflection"]
     verdict = "passes" if acceleration["passes"] else "**fails**"
-    lines = [
+    return [
         f"# EN 1991-2 dynamic check: {summary['bridge']}",
         "",
         f"Line speed {summary['line_speed_kmh']:g} km/h; speeds from 40 m/s (144 km/h) to "
@@ -596,6 +595,12 @@ def check_report(summary: dict[str, Any]) -> str:
         f"{acceleration['limit_m_s2']:g} m/s^2 | {verdict} |",
         f"| mid-span deflection | - | {deflection['train']} | {deflection['speed_kmh']:.1f} | "
         f"{1e3 * deflection['max_m']:.2f} mm | - | - |",
+    ]
+
+
+def _check_trains(summary: dict[str, Any]) -> list[str]:
+    """Each train's maxima and its dynamic enhancement against Phi_2 and Phi_3."""
+    lines = [
         "",
         f"Dynamic enhancement of the mid-span deflection, 1 + phi'dyn (EN 1991-2 6.4.6.5), "
         f"against Phi2 = {summary['phi2']:.3f} and Phi3 = {summary['phi3']:.3f} (6.4.5.2):",
@@ -612,66 +617,85 @@ def check_report(summary: dict[str, Any]) -> str:
             f"{1e3 * row['static_displacement_m']:.2f} | {1 + row['phi_dynamic']:.3f} | "
             f"{'yes' if row['exceeds_phi2'] else 'no'} | {row['design_enhancement']:.3f} |"
         )
-    lines += [
+    return [
+        *lines,
         "",
         f"phi''/2 = {summary['irregularity_allowance']:.4f}: the track irregularities' allowance "
         f"of {summary['design_enhancement_clause']} (Annex C, alpha = 1 above 22 m/s); the "
         "design effect is the larger of (1 + phi'dyn + phi''/2) times the train's static effect "
         "and Phi times Load Model 71's.",
     ]
-    lm71 = summary.get("lm71")
-    if lm71:
-        deflection, twist, lateral = lm71["deflection"], lm71["twist"], lm71["lateral_frequency"]
 
-        def mark(passes: bool | None) -> str:
-            return "n/a" if passes is None else ("passes" if passes else "**fails**")
 
-        spans = ", ".join(f"{1e3 * d:.2f}" for d in deflection["max_m"])
-        limits = ", ".join(f"{1e3 * d:.1f}" for d in deflection["limit_m"])
-        first = lateral["first_hz"]
-        lines += [
-            "",
-            f"Static checks under Load Model 71 x alpha x Phi (alpha = {lm71['alpha']:g}, Phi = "
-            f"{', '.join(f'{p:.3f}' for p in lm71['phi'])}, {lm71['maintenance']} maintenance; "
-            f"influence lines from {lm71['method']}):",
-            "",
-            "| check | clause | value | limit | result |",
-            "|---|---|---:|---:|---|",
-            f"| deflection at each span's middle | {deflection['clause']} | {spans} mm | "
-            f"{limits} mm | {mark(deflection['passes'])} |",
-            f"| deck twist over 3 m | {twist['clause']} | {twist['max_mm_per_3m']:.3f} mm | "
-            f"{twist['limit_mm_per_3m']:g} mm | {mark(twist['passes'])} |",
-            f"| first lateral frequency | {lateral['clause']} | "
-            f"{'n/a' if first is None else f'{first:.3g} Hz'} | {lateral['limit_hz']:g} Hz | "
-            f"{mark(lateral['passes'])} |",
-        ]
-    vehicles = summary.get("vehicle_trains") or {}
-    if vehicles:
-        lines += [
-            "",
-            "Trains of vehicle models, run with their dynamics and coupled to the deck (smooth "
-            "rails), and the passenger comfort (EN 1990 A2.4.4.3) up to the line speed:",
-            "",
-            "| train | max deck acceleration [m/s^2] | at [km/h] | max deflection [mm] | "
-            "max carbody acceleration [m/s^2] | at [km/h] | limit | comfort |",
-            "|---|---:|---:|---:|---:|---:|---:|---|",
-        ]
-        for name, row in vehicles.items():
-            comfort = row["comfort"]
-            value, at = comfort["max_carbody_acceleration_m_s2"], comfort["speed_kmh"]
-            if comfort["passes"] is None:
-                verdict = "n/a"
-            else:
-                verdict = "passes" if comfort["passes"] else "**fails**"
-            carbody = "n/a" if value is None else f"{value:.3f}"
-            speed = "-" if at is None else f"{at:.1f}"
-            lines.append(
-                f"| {name} | {row['max_acceleration_m_s2']:.3f} | "
-                f"{row['speed_at_max_acceleration_kmh']:.1f} | "
-                f"{1e3 * row['max_displacement_m']:.2f} | {carbody} | {speed} | "
-                f"{comfort['limit_m_s2']:g} ({comfort['level']}) | {verdict} |"
-            )
-    lines += ["", "![acceleration and deflection against speed](check.png)", ""]
+def _mark(passes: bool | None) -> str:
+    return "n/a" if passes is None else ("passes" if passes else "**fails**")
+
+
+def _check_lm71(lm71: dict[str, Any] | None) -> list[str]:
+    """The static checks under LM71 x alpha x Phi (none in a summary written before them)."""
+    if not lm71:
+        return []
+    deflection, twist, lateral = lm71["deflection"], lm71["twist"], lm71["lateral_frequency"]
+    spans = ", ".join(f"{1e3 * d:.2f}" for d in deflection["max_m"])
+    limits = ", ".join(f"{1e3 * d:.1f}" for d in deflection["limit_m"])
+    first = lateral["first_hz"]
+    return [
+        "",
+        f"Static checks under Load Model 71 x alpha x Phi (alpha = {lm71['alpha']:g}, Phi = "
+        f"{', '.join(f'{p:.3f}' for p in lm71['phi'])}, {lm71['maintenance']} maintenance; "
+        f"influence lines from {lm71['method']}):",
+        "",
+        "| check | clause | value | limit | result |",
+        "|---|---|---:|---:|---|",
+        f"| deflection at each span's middle | {deflection['clause']} | {spans} mm | "
+        f"{limits} mm | {_mark(deflection['passes'])} |",
+        f"| deck twist over 3 m | {twist['clause']} | {twist['max_mm_per_3m']:.3f} mm | "
+        f"{twist['limit_mm_per_3m']:g} mm | {_mark(twist['passes'])} |",
+        f"| first lateral frequency | {lateral['clause']} | "
+        f"{'n/a' if first is None else f'{first:.3g} Hz'} | {lateral['limit_hz']:g} Hz | "
+        f"{_mark(lateral['passes'])} |",
+    ]
+
+
+def _check_vehicles(vehicles: dict[str, Any]) -> list[str]:
+    """The trains of vehicle models and the passenger comfort (none without them)."""
+    if not vehicles:
+        return []
+    lines = [
+        "",
+        "Trains of vehicle models, run with their dynamics and coupled to the deck (smooth "
+        "rails), and the passenger comfort (EN 1990 A2.4.4.3) up to the line speed:",
+        "",
+        "| train | max deck acceleration [m/s^2] | at [km/h] | max deflection [mm] | "
+        "max carbody acceleration [m/s^2] | at [km/h] | limit | comfort |",
+        "|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for name, row in vehicles.items():
+        comfort = row["comfort"]
+        value, at = comfort["max_carbody_acceleration_m_s2"], comfort["speed_kmh"]
+        carbody = "n/a" if value is None else f"{value:.3f}"
+        speed = "-" if at is None else f"{at:.1f}"
+        lines.append(
+            f"| {name} | {row['max_acceleration_m_s2']:.3f} | "
+            f"{row['speed_at_max_acceleration_kmh']:.1f} | "
+            f"{1e3 * row['max_displacement_m']:.2f} | {carbody} | {speed} | "
+            f"{comfort['limit_m_s2']:g} ({comfort['level']}) | {_mark(comfort['passes'])} |"
+        )
+    return lines
+
+
+def check_report(summary: dict[str, Any]) -> str:
+    """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
+    (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
+    lines = [
+        *_check_head(summary),
+        *_check_trains(summary),
+        *_check_lm71(summary.get("lm71")),
+        *_check_vehicles(summary.get("vehicle_trains") or {}),
+        "",
+        "![acceleration and deflection against speed](check.png)",
+        "",
+    ]
     return "\n".join(lines)
 
 

@@ -264,16 +264,22 @@ running is told within seconds."""
 
 def _connect(distributed: Any, address: str) -> Any:
     """A ``distributed.Client`` connected to the scheduler at ``address``, or a clear error."""
+    advice = (
+        "Check the address (tcp://host:port, Dask's default port 8786), that `dask scheduler` "
+        "runs there, and that no firewall blocks the port"
+    )
     try:
         return distributed.Client(address, timeout=SCHEDULER_TIMEOUT)
-    except (OSError, TimeoutError, ValueError, TypeError, MemoryError) as error:
-        # OSError: nothing answers (Dask's "Timed out trying to connect"); ValueError, TypeError:
-        # a malformed address; MemoryError: something answered that is not a Dask scheduler
+    except (ValueError, TypeError) as error:  # a malformed address
+        raise ParameterError(
+            f"scheduler {address!r} is not a scheduler's address ({error}). {advice}"
+        ) from error
+    except (OSError, TimeoutError, MemoryError) as error:
+        # OSError: nothing answers (Dask's "Timed out trying to connect"); MemoryError:
+        # something answered that is not a Dask scheduler
         raise ParameterError(
             f"scheduler {address!r}: no Dask scheduler answered within {SCHEDULER_TIMEOUT:g} s "
-            f"({type(error).__name__}: {error}). Check the address (tcp://host:port, Dask's "
-            "default port 8786), that `dask scheduler` runs there, and that no firewall "
-            "blocks the port"
+            f"({type(error).__name__}: {error}). {advice}"
         ) from error
 
 
