@@ -243,7 +243,6 @@ def test_write_check_writes_the_command_s_folder_file_for_file(deck_file, tmp_pa
     command = tmp_path / "command"
     argv = ["--quiet", "check", str(deck_file), *QUICK, "--damping", "file", "--processes", "1"]
     assert main([*argv, "--output", str(command)]) == 0
-    ours = tmp_path / "python"
     check = railbridge.check_bridge(
         railbridge.load_bridge(deck_file),
         160 / 3.6,
@@ -251,22 +250,28 @@ def test_write_check_writes_the_command_s_folder_file_for_file(deck_file, tmp_pa
         speed_step=40 / 3.6,
         damping_ratio="file",
         processes=1,
-        store=ours / "trains",
     )
-    summary = railbridge.write_check(check, ours)
-    assert summary == json.loads((command / "check.json").read_text())
     files = sorted(p.relative_to(command) for p in command.rglob("*") if p.is_file())
-    assert files == sorted(p.relative_to(ours) for p in ours.rglob("*") if p.is_file())
     assert {"check.md", "check.json", "check.png"} <= {str(p) for p in files}
-    assert any(p.parts[0] == "trains" for p in files)
-    for name in files:
-        assert (command / name).read_bytes() == (ours / name).read_bytes(), name
-    # a store elsewhere is copied in
-    elsewhere = tmp_path / "elsewhere"
-    railbridge.write_check(check, elsewhere, store=ours / "trains")
-    assert sorted(p.name for p in (elsewhere / "trains").iterdir()) == sorted(
-        p.name for p in (ours / "trains").iterdir()
-    )
+    assert sum(p.parts[0] == "trains" for p in files) == 1
+    # from Python, without a store (its records written from the check), and with the
+    # command's own store (kept)
+    for ours, store in ((tmp_path / "python", None), (tmp_path / "stored", "trains")):
+        if store:
+            railbridge.check_bridge(
+                railbridge.load_bridge(deck_file),
+                160 / 3.6,
+                trains=[hslm_a(1)],
+                speed_step=40 / 3.6,
+                damping_ratio="file",
+                processes=1,
+                store=ours / store,
+            )
+        summary = railbridge.write_check(check, ours)
+        assert summary == json.loads((command / "check.json").read_text())
+        assert files == sorted(p.relative_to(ours) for p in ours.rglob("*") if p.is_file())
+        for name in files:
+            assert (command / name).read_bytes() == (ours / name).read_bytes(), (ours, name)
 
 
 def test_the_python_route_is_documented():

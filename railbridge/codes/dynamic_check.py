@@ -9,12 +9,14 @@ n_3) (EN 1990 A2.4.4.2.1: the modes counted, not a filter), is checked against 3
 mid-span deflection's dynamic enhancement phi'_dyn = max |y_dyn| / max |y_stat| - 1 (6.4.6.5)
 is set beside Phi_2 and Phi_3.
 
-Damping: the lower limit of Table 6.6 for the bridge type and span plus the additional damping
-of eq. (6.13) below 30 m (no vehicle-bridge interaction is modelled), applied as Rayleigh
-damping with that ratio at the first bending frequency and at the counting frequency
-max(30 Hz, 1.5 n_0, n_3) (below it between them, above it outside: the usual choice when a
-constant modal ratio is prescribed; railbridge's modal and FE models both take Rayleigh
-damping). The self weight is left out (the check is on the traffic's dynamic part).
+Damping: by default the lower limit of Table 6.6 for the bridge type and span plus the additional
+damping of eq. (6.13), Figure 6.15, below 30 m (no vehicle-bridge interaction is modelled); or a
+ratio given, or the bridge file's own (:mod:`railbridge.codes.check_inputs`, which says which and
+warns when the file's is set aside); applied as Rayleigh damping with that ratio at the first
+bending frequency and at the counting frequency max(30 Hz, 1.5 n_0, n_3) (below it between them,
+above it outside: the usual choice when a constant modal ratio is prescribed; railbridge's modal
+and FE models both take Rayleigh damping), on imported modes to every mode. The self weight is
+left out (the check is on the traffic's dynamic part).
 """
 
 from __future__ import annotations
@@ -165,7 +167,11 @@ class BridgeCheck:
         Table 6.4's HSLM for the bridge (``("HSLM-A",)``, ``("HSLM-B",)`` or both) and the
         reason (:func:`railbridge.codes.en1991.en1991_hslm_set`).
     damping : CheckDamping or None
-        Where ``damping_ratio`` comes from (:func:`check_damping_ratio`).
+        Where ``damping_ratio`` comes from
+        (:func:`railbridge.codes.check_inputs.check_damping_ratio`).
+    store_keys : tuple of str
+        The study store's key of each sweep, the axle trains' then the vehicle trains'
+        (:meth:`write_store`).
     """
 
     bridge: str
@@ -183,6 +189,15 @@ class BridgeCheck:
     vehicle_sweeps: tuple[VehicleTrainSweep, ...] = ()
     hslm_set: tuple[tuple[str, ...], str] = (("HSLM-A",), "")
     damping: CheckDamping | None = None
+    store_keys: tuple[str, ...] = ()
+
+    def write_store(self, folder: str | Path) -> None:
+        """Write each train's sweep into the study store at ``folder``: the records a check
+        with ``store=folder`` leaves there, which a rerun reads (:func:`sweep_key`)."""
+        store = ScenarioStore(folder)
+        every = (*self.sweeps, *self.vehicle_sweeps)
+        for key, sweep in zip(self.store_keys, every, strict=True):
+            store.put(_record(key, sweep))
 
     def hslm_complete(self) -> bool:
         """Whether the trains run cover Table 6.4's set: the ten HSLM-A, an HSLM-B."""
@@ -653,8 +668,8 @@ def _from_record(record: dict[str, Any]) -> TrainSweep | VehicleTrainSweep:
 
 
 def _sweeps(
-    bridge: Bridge | ImportedBridge,
     tasks: list[tuple[Any, ...]],
+    keys: list[str],
     processes: int,
     progress: Callable[[str], None] | None,
     store: ScenarioStore | None,
@@ -663,8 +678,7 @@ def _sweeps(
     the store where it holds it, else here or on the study's local pool (spawned workers with
     one BLAS thread each: forked ones with the default two ran each train at half speed on this
     2-core machine, slower than one process), each stored as it finishes (an interrupted check
-    resumes with the trains it finished)."""
-    keys = [sweep_key(bridge, task) for task in tasks] if store is not None else []
+    resumes with the trains it finished); ``keys`` each task's :func:`sweep_key`."""
     done: dict[int, TrainSweep | VehicleTrainSweep] = {}
 
     def finished(index: int, sweep: TrainSweep | VehicleTrainSweep, cached: bool = False) -> None:
@@ -777,15 +791,19 @@ def _bridge_check(
     deck: tuple[Any, Any, float, float],
     damping: CheckDamping,
     track: str,
-    every: list[TrainSweep | VehicleTrainSweep],
     lm71: LM71Check,
     hslm_set: tuple[tuple[str, ...], str],
+    every: list[TrainSweep | VehicleTrainSweep],
+    keys: list[str],
 ) -> BridgeCheck:
-    """The check's result from its sweeps: Figure 6.9's answer, Phi_2 and Phi_3 (6.4.5.2) and
-    phi''/2 at the determinant length (Table 6.2, 5.1 and 5.2; a chain of simply supported
-    decks: its longest deck's span, the smallest Phi, the comparison with 1 + phi'_dyn on the
-    safe side), the acceleration limit of EN 1990 A2.4.4.2.1."""
+    """The check's result from its sweeps and their store keys: Figure 6.9's answer, Phi_2
+    and Phi_3 (6.4.5.2) and phi''/2 at the determinant length (Table 6.2, 5.1 and 5.2; a chain
+    of simply supported decks: its longest deck's span, the smallest Phi, the comparison with
+    1 + phi'_dyn on the safe side), the acceleration limit of EN 1990 A2.4.4.2.1."""
     _, _, first, counting = deck
+    swept = list(zip(keys, every, strict=True))
+    axle = [(key, sweep) for key, sweep in swept if isinstance(sweep, TrainSweep)]
+    vehicles = [(key, sweep) for key, sweep in swept if isinstance(sweep, VehicleTrainSweep)]
     geometry = bridge.geometry
     span = max(geometry.span_lengths)
     determinant = (
@@ -804,11 +822,12 @@ def _bridge_check(
         phi2=en1991_phi2(determinant),
         phi3=en1991_phi3(determinant),
         irregularity_allowance=en1991_dynamic_irregularity_allowance(determinant, first),
-        sweeps=tuple(sweep for sweep in every if isinstance(sweep, TrainSweep)),
+        sweeps=tuple(sweep for _, sweep in axle),
         lm71=lm71,
-        vehicle_sweeps=tuple(sweep for sweep in every if isinstance(sweep, VehicleTrainSweep)),
+        vehicle_sweeps=tuple(sweep for _, sweep in vehicles),
         hslm_set=hslm_set,
         damping=damping,
+        store_keys=tuple(key for key, _ in axle + vehicles),
     )
 
 
@@ -846,10 +865,9 @@ def check_bridge(
     store : ScenarioStore or path, optional
         The trains' store (a folder): a train there is read, each finished one stored.
     **options
-        The keywords of :class:`~railbridge.codes.check_inputs.CheckOptions`, with their units
-        and defaults: ``speed_step`` [m/s], ``bridge_type``, ``track``, ``damping_ratio``
-        [-] or "table" or "file", ``alpha`` [-], ``maintenance``, ``vehicle_speed_step``
-        [m/s], ``comfort``, ``hslm_b``.
+        :class:`~railbridge.codes.check_inputs.CheckOptions`' keywords (units, defaults):
+        ``speed_step`` [m/s], ``bridge_type``, ``track``, ``damping_ratio`` [-] ("table",
+        "file"), ``alpha`` [-], ``maintenance``, ``vehicle_speed_step`` [m/s], ``comfort``.
 
     Returns
     -------
@@ -870,6 +888,7 @@ def check_bridge(
     deck = _deck_model(bridge, damping.ratio)
     lm71 = lm71_check(bridge, line, alpha=settings.alpha, maintenance=settings.maintenance)
     tasks = _sweep_tasks(bridge, deck, trains, vehicle_trains, line, settings, damping.ratio)
+    keys = [sweep_key(bridge, task) for task in tasks]
     store = ScenarioStore(store) if isinstance(store, str | Path) else store
-    every = _sweeps(bridge, tasks, count, progress, store)
-    return _bridge_check(bridge, line, deck, damping, settings.track, every, lm71, hslm_set)
+    every = _sweeps(tasks, keys, count, progress, store)
+    return _bridge_check(bridge, line, deck, damping, settings.track, lm71, hslm_set, every, keys)

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 import os
-import shutil
 import warnings
 from pathlib import Path
 from typing import Any
@@ -708,12 +707,12 @@ check interrupted resumes with the trains it finished, and a rerun with the same
 them."""
 
 
-def write_check(check: Any, folder: str | Path, *, store: Any = None) -> dict[str, Any]:
+def write_check(check: Any, folder: str | Path) -> dict[str, Any]:
     """Write the folder of an EN 1991-2 check, the same files as ``railbridge check``.
 
     ``check.md`` (:func:`check_report`), ``check.json`` (the check's summary), ``check.png``
     (:func:`railbridge.output.study_figures.plot_bridge_check`) and ``trains/``, the trains'
-    store: a rerun of the check with ``store=folder / "trains"`` reads the trains from it.
+    store, which a rerun of the check with ``store=folder / "trains"`` reads.
 
     Parameters
     ----------
@@ -722,11 +721,9 @@ def write_check(check: Any, folder: str | Path, *, store: Any = None) -> dict[st
     folder : str or Path
         The folder, written whole (a hidden sibling renamed onto it at the end,
         :func:`railbridge.io.atomic_folder`), replacing what was there; a failure leaves it as
-        it was.
-    store : str or Path or ScenarioStore, optional
-        The store the check was run with (its ``store``), copied into ``folder / "trains"``;
-        by default ``folder / "trains"`` itself, kept (``check_bridge(..., store=folder /
-        "trains")``, as the command runs it).
+        it was. Its ``trains/`` is kept if there (``check_bridge(..., store=folder /
+        "trains")``, as the command runs it: with the records of earlier checks), else written
+        from the check (:meth:`~railbridge.codes.dynamic_check.BridgeCheck.write_store`).
 
     Returns
     -------
@@ -738,16 +735,15 @@ def write_check(check: Any, folder: str | Path, *, store: Any = None) -> dict[st
     folder = Path(folder)
     summary = check.summary()
     kept = folder / CHECK_STORE
-    source = None if store is None else Path(getattr(store, "folder", store))
     with atomic_folder(folder) as partial:
         plot_bridge_check(check, partial / "check.png")
         write_json(partial / "check.json", summary)
         write_text(partial / "check.md", check_report(summary))
-        if source is not None and source.is_dir() and source.resolve() != kept.resolve():
-            shutil.copytree(source, partial / CHECK_STORE)
-        elif kept.is_dir():
+        if kept.is_dir():
             # last: the trains' store goes with the new folder
             os.replace(kept, partial / CHECK_STORE)
+        else:
+            check.write_store(partial / CHECK_STORE)
     return summary
 
 
