@@ -138,7 +138,10 @@ def test_the_check_command_says_its_damping_everywhere(deck_file, tmp_path, caps
     assert main([*argv, "--damping", "0.02", "--output", str(tmp_path / "given")]) == 0
     out, err = capsys.readouterr()
     report = (tmp_path / "given" / "check.md").read_text()
-    assert "damping 2 %: given to the check (--damping), not EN 1991-2 Table 6.6's" in report
+    assert (
+        "damping 2 %: given to the check (--damping or damping_ratio), not EN 1991-2 Table 6.6's"
+        in report
+    )
     assert "damping: 2 %: given to the check" in out and "damping is 2 % (given)" in err
     # the file's own: said, and no warning
     assert main([*argv, "--damping", "file", "--output", str(tmp_path / "file")]) == 0

@@ -292,7 +292,8 @@ def check_damping_ratio(
         )
     else:
         ratio = number("damping_ratio", damping_ratio, "-", "fraction")
-        text = f"{_percent(ratio)}: given to the check (--damping), not EN 1991-2 Table 6.6's"
+        given = "given to the check (--damping or damping_ratio), not EN 1991-2 Table 6.6's"
+        text = f"{_percent(ratio)}: {given}"
         damping = CheckDamping(ratio, "given", text, file_ratio=own)
     _warn_if_aside(name, damping, own)
     return damping
