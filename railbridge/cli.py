@@ -707,16 +707,16 @@ def _parser() -> argparse.ArgumentParser:
     )
     new.add_argument("kind", choices=NEW_KINDS, help="what the file is: %(choices)s")
     new.add_argument("name", help="its [meta] name; the file is NAME.toml unless --output says")
-    new.add_argument("--output", help="the file to write (default NAME.toml); never overwritten")
+    new.add_argument("--output", help="the file to write, never overwritten (default: NAME.toml)")
     new.add_argument(
         "--bridge",
         help="scenario: its bridge, a catalogue name or a file relative to the scenario's "
-        "(default box-girder-36m)",
+        "(default: box-girder-36m)",
     )
     new.add_argument(
         "--type",
-        help="vehicle: its type (default car15, the paper's car; sprung_mass, or an installed "
-        "plug-in's)",
+        help="vehicle: its type: car15 (the paper's car), sprung_mass, or an installed "
+        "plug-in's (default: car15)",
     )
     new.set_defaults(handler=_new)
     return parser

@@ -42,7 +42,6 @@ lateral_bending_inertia = 2.0
 torsion_constant = 0.05
 mass_per_length = 9000.0
 torsional_mass_inertia = 20000.0
-bending_mass_inertia = 1.0
 
 [geometry]
 span_length = 22.0
@@ -56,7 +55,6 @@ end = ["uy", "uz", "rx"]
 [damping]
 damping_ratio = 0.01
 modes = [1, 3]
-frequencies = [4.0, 20.0]
 reference = "modes"
 """
 
