@@ -160,7 +160,7 @@ def test_a_line_speed_in_km_h_given_as_m_s_is_refused(deck_file):
         r"km/h\): for 300 km/h give line_speed = 300 / 3.6 = 83.33 m/s",
     ):
         check_bridge(bridge, 300.0, damping_ratio="file")
-    with pytest.raises(ParameterError, match=r"no option 'dampin_ratio' \(did you mean "):
+    with pytest.raises(TypeError, match=r"unexpected keyword argument 'dampin_ratio'"):
         check_bridge(bridge, 80.0, dampin_ratio=0.02)
 
 

@@ -9,8 +9,6 @@ Figure 6.15's additional damping, a number given, or the bridge file's own ratio
 
 from __future__ import annotations
 
-import dataclasses
-import difflib
 import warnings
 from dataclasses import dataclass
 from typing import Any
@@ -127,19 +125,6 @@ class CheckOptions:
             )
         if ratio is not None and not isinstance(ratio, str):
             number("damping_ratio", ratio, "-", "fraction")
-
-    @classmethod
-    def of(cls, options: dict[str, Any]) -> CheckOptions:
-        """The options from keywords, an unknown one refused with the closest name."""
-        names = [item.name for item in dataclasses.fields(cls)]
-        for key in options:
-            if key not in names:
-                close = difflib.get_close_matches(key, names, n=1)
-                hint = f" (did you mean {close[0]!r}?)" if close else ""
-                raise ParameterError(
-                    f"check_bridge has no option {key!r}{hint}; its options: {', '.join(names)}"
-                )
-        return cls(**options)
 
 
 @dataclass(frozen=True)

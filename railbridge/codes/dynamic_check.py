@@ -836,11 +836,19 @@ def check_bridge(
     line_speed: float,
     *,
     trains: Sequence[AxleTrain] | None = None,
+    speed_step: float = CheckOptions.speed_step,
+    bridge_type: str = CheckOptions.bridge_type,
+    track: str = CheckOptions.track,
+    damping_ratio: float | str | None = CheckOptions.damping_ratio,
+    alpha: float = CheckOptions.alpha,
+    maintenance: str = CheckOptions.maintenance,
+    hslm_b: tuple[int, float] | None = CheckOptions.hslm_b,
     vehicle_trains: Sequence[Any] = (),
+    vehicle_speed_step: float = CheckOptions.vehicle_speed_step,
+    comfort: str = CheckOptions.comfort,
     processes: int | None = None,
     progress: Callable[[str], None] | None = None,
     store: ScenarioStore | str | Path | None = None,
-    **options: Any,
 ) -> BridgeCheck:
     """EN 1991-2 6.4.6 check of a bridge at ``line_speed`` in m/s (not km/h: 300 km/h is 83.3).
 
@@ -856,18 +864,20 @@ def check_bridge(
     trains : sequence of AxleTrain, optional
         By default Table 6.4's (:func:`railbridge.codes.en1991.en1991_hslm_set`): the ten
         HSLM-A, or HSLM-B for a simply supported span under 7 m (its N and d as ``hslm_b``).
+    speed_step, bridge_type, track, damping_ratio, alpha, maintenance, hslm_b
+        The check's options, with their units and ranges in
+        :class:`~railbridge.codes.check_inputs.CheckOptions`: the speed step [m/s]; Table
+        6.6's row; the track form; the damping (None or "table", "file", or a ratio [-]);
+        LM71's alpha [-] and the track's maintenance; HSLM-B's N [-] and d [m].
     vehicle_trains : sequence of Train
-        Trains of vehicle models run with their dynamics (:func:`vehicle_train_sweep`).
+        Trains of vehicle models run with their dynamics (:func:`vehicle_train_sweep`), every
+        ``vehicle_speed_step`` [m/s], judged against the ``comfort`` level.
     processes : int, optional
         Trains in parallel [-]; all cores (``os.cpu_count()``) when None.
     progress : callable, optional
         Receives a line per train.
     store : ScenarioStore or path, optional
         The trains' store (a folder): a train there is read, each finished one stored.
-    **options
-        :class:`~railbridge.codes.check_inputs.CheckOptions`' keywords (units, defaults):
-        ``speed_step`` [m/s], ``bridge_type``, ``track``, ``damping_ratio`` [-] ("table",
-        "file"), ``alpha`` [-], ``maintenance``, ``vehicle_speed_step`` [m/s], ``comfort``.
 
     Returns
     -------
@@ -880,7 +890,17 @@ def check_bridge(
     RailbridgeError
         On several processes, called from a script's top level without the main guard.
     """
-    settings = CheckOptions.of(options)
+    settings = CheckOptions(
+        speed_step=speed_step,
+        bridge_type=bridge_type,
+        track=track,
+        damping_ratio=damping_ratio,
+        alpha=alpha,
+        maintenance=maintenance,
+        vehicle_speed_step=vehicle_speed_step,
+        comfort=comfort,
+        hslm_b=hslm_b,
+    )
     line = check_line_speed(line_speed)
     count = local_processes(processes)
     trains, hslm_set = _trains_to_run(bridge, trains, settings.hslm_b)
