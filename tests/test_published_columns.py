@@ -40,7 +40,6 @@ lateral_bending_inertia = 20.0
 torsion_constant = 5.0
 mass_per_length = 12000.0
 torsional_mass_inertia = 40000.0
-bending_mass_inertia = 1.0
 
 [geometry]
 span_length = 25.0
@@ -54,7 +53,6 @@ end = ["uy", "uz", "rx"]
 [damping]
 damping_ratio = 0.02
 modes = [1, 3]
-frequencies = [4.0, 20.0]
 reference = "modes"
 """
 
