@@ -1,23 +1,30 @@
 """The full chain of a scenario: cars on the rigid deck, their loads over the bridge, the results
 judged against the code.
 
-Orchestration only (the physics lives in the modules it calls), each stage taking what the one
-before produced and never reaching back:
+Orchestration only (the physics lives in the modules it calls). :func:`run_scenario` unpacks the
+scenario once and hands each stage what it needs; a stage takes what the one before produced and
+never reaches back:
 
-1. :func:`railbridge.vehicles.train_run.run_train`: every distinct car excitation on the rigid
+1. ``_checked_extent``: what the run cannot do is refused (a fixed step leaving too few steps,
+   the coupled interaction where it does not apply, a run over the memory budget:
+   :func:`railbridge.budget.estimate_run`);
+2. :func:`railbridge.vehicles.train_run.run_train`: every distinct car excitation on the rigid
    deck;
-2. :func:`railbridge.loads.load_models.passage_loads`: the cars' loads as
+3. ``_deck``: the deck's beam, modes, damping and time step, gathered once for every passage;
+4. :func:`railbridge.loads.load_models.passage_loads`: the cars' loads as
    :class:`~railbridge.loads.moving_loads.MovingLoads` on the bridge's time grid, in the
    scenario's load model (and, when asked, the other one);
-3. :func:`railbridge.bridge.passage.solve_passage` (or the modal passage): the deck's response;
-4. :func:`railbridge.bridge.sections.quantity_histories`: the reported histories
-   (:mod:`railbridge.quantities`), envelopes along the span, the peak deck acceleration;
-5. :func:`railbridge.assessment.assess_passage`: the quasi-static design, the dynamic
+5. :func:`railbridge.bridge.passage.solve_passage` (or the modal passage, a modes file's, a
+   chain's): the deck's response, the same API on every bridge model
+   (:class:`railbridge.bridge.response.DeckResponse`);
+6. the reported histories (:mod:`railbridge.quantities`), envelopes along the span, the peak
+   deck acceleration;
+7. :func:`railbridge.assessment.assess.assess_passage`: the quasi-static design, the dynamic
    amplification and the design checks.
 
-With ``[passage] interaction = "coupled"`` stages 1-4 run once uncoupled (the paper's method),
+With ``[passage] interaction = "coupled"`` stages 2-6 run once uncoupled (the paper's method),
 and then the cars ride on the deflecting deck: :func:`railbridge.interaction.iteration.couple_train`
-iterates stages 2-3 on the deck's motion under the wheels until it converges; the run keeps
+iterates stages 4-5 on the deck's motion under the wheels until it converges; the run keeps
 both passages and compares them (:meth:`ScenarioRun.interaction_difference`).
 
 The deck's beam, modes and the vehicle's modes are computed once per bridge and vehicle in a
@@ -31,33 +38,31 @@ twenty steps on a period of the highest bridge frequency of interest, max(30 Hz,
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import logging
 import time as clock
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from .arguments import choice
 from .assessment.assess import Assessment, assess_passage
 from .bridge.beam import BeamModel, beam_model
-from .bridge.chain import ChainResponse, solve_chain_passage
+from .bridge.chain import solve_chain_passage
 from .bridge.damping import RayleighDamping, bridge_rayleigh
 from .bridge.imported import ImportedBridge, ImportedModes
-from .bridge.imported_passage import (
-    ImportedResponse,
-    file_histories,
-    imported_histories,
-    solve_imported_passage,
-)
-from .bridge.modal_passage import ModalResponse, solve_modal_passage
+from .bridge.imported_passage import solve_imported_passage
+from .bridge.modal_passage import solve_modal_passage
 from .bridge.modes import BeamModes, beam_modes, resolving_step
 from .bridge.parameters import Bridge
-from .bridge.passage import BridgeResponse, solve_passage
+from .bridge.passage import solve_passage
+from .bridge.response import DeckResponse
 from .bridge.sections import SECTION_FORCES, Readings, quantity_histories, quantity_readings
-from .budget import check_budget
+from .budget import check_estimate, estimate_run
 from .codes.en1990 import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
 from .interaction.iteration import Coupling, couple_train
@@ -66,7 +71,7 @@ from .loads.moving_loads import MovingLoads
 from .quantities import ALL_HISTORIES, TABLE4, DeckAcceleration, units_of
 from .results import Result, file_hash
 from .results import envelopes as envelopes_of
-from .scenario import BRIDGE_MODELS, Scenario, check_interaction
+from .scenario import BRIDGE_MODELS, PassageOptions, Scenario, check_interaction
 from .signals import low_pass
 from .vehicles.modes import VehicleModes, vehicle_modes
 from .vehicles.train_run import TrainRun, run_train
@@ -144,9 +149,10 @@ class Passage:
     moving_loads : MovingLoads or None
         The loads; None for the comparison passage of the other load model
         (:attr:`ScenarioRun.alternative`), which keeps only its result.
-    response : BridgeResponse or ModalResponse or None
-        The deck's full response; None for the comparison passage: the response of the FE
-        bridge holds a (steps x DOFs) history, 25 MB on the paper's case.
+    response : DeckResponse or None
+        The deck's full response (:mod:`railbridge.bridge.response`: the same API on every
+        bridge model); None for the comparison passage: the response of the FE bridge holds a
+        (steps x DOFs) history, 25 MB on the paper's case.
     result : Result
         The reported histories (:mod:`railbridge.quantities`), envelopes and provenance.
     deck_acceleration : DeckAcceleration or None
@@ -156,7 +162,7 @@ class Passage:
 
     load_model: str
     moving_loads: MovingLoads | None
-    response: BridgeResponse | ModalResponse | None
+    response: DeckResponse | None
     result: Result
     deck_acceleration: DeckAcceleration | None
 
@@ -227,7 +233,7 @@ class ScenarioRun:
         return self.passage.moving_loads
 
     @property
-    def response(self) -> BridgeResponse | ModalResponse:
+    def response(self) -> DeckResponse:
         """The deck's response in the scenario's load model."""
         return self.passage.response
 
@@ -324,70 +330,166 @@ class ScenarioRun:
         }
 
 
-def chain_fe(scenario: Scenario) -> bool:
-    """Whether a scenario's deck is a chain of beam decks run in the FE model
-    (``bridge_model = "fe"``: each deck's beam, :mod:`railbridge.bridge.chain`); the modal model
-    of a chain, and a chain holding a modes deck, run on the chain's merged modes."""
-    bridge = scenario.bridge
-    return (
-        isinstance(bridge, ImportedBridge)
-        and bool(bridge.chain_decks)
-        and scenario.passage.bridge_model == "fe"
+@dataclass(frozen=True)
+class _Deck:
+    """The deck every passage of a run is solved on, and how: handed whole to each passage
+    stage, which takes what it needs from it.
+
+    Parameters
+    ----------
+    bridge : Bridge or ImportedBridge
+    beam : BeamModel or None
+        Its beam; None for a deck of imported modes.
+    modes : BeamModes or ImportedModes
+        Its lowest modes, or the modes file's.
+    damping : RayleighDamping or None
+        Its Rayleigh damping; None for imported modes (damped mode by mode).
+    options : PassageOptions
+        The scenario's ``[passage]`` table (the bridge model, the load scheme, height, ...).
+    gravity : float
+        [m/s^2].
+    step : float
+        The bridge's time step [s].
+    """
+
+    bridge: Bridge | ImportedBridge
+    beam: BeamModel | None
+    modes: BeamModes | ImportedModes
+    damping: RayleighDamping | None
+    options: PassageOptions
+    gravity: float
+    step: float
+
+    @property
+    def chain_fe(self) -> bool:
+        """Whether the deck is a chain of beam decks run in the FE model (each deck's beam,
+        :mod:`railbridge.bridge.chain`); the modal model of a chain, and a chain holding a
+        modes deck, run on the chain's merged modes."""
+        return (
+            isinstance(self.bridge, ImportedBridge)
+            and bool(self.bridge.chain_decks)
+            and self.options.bridge_model == "fe"
+        )
+
+    @property
+    def model_name(self) -> str:
+        """The bridge model its passages run on, in words (the results' metadata)."""
+        if self.chain_fe:
+            return "fe (a chain of decks: each deck's beam)"
+        if isinstance(self.bridge, ImportedBridge):
+            return "imported modes"
+        return self.options.bridge_model
+
+    def on(self, bridge_model: str) -> _Deck:
+        """The same deck on another bridge model (``"fe"`` or ``"modal"``)."""
+        return dataclasses.replace(
+            self, options=dataclasses.replace(self.options, bridge_model=bridge_model)
+        )
+
+
+def _deck(
+    bridge: Bridge | ImportedBridge, options: PassageOptions, gravity: float, car_step: float
+) -> _Deck:
+    """The deck's beam, modes, damping and time step (the options' step, else
+    :func:`bridge_time_step` on the cars' step ``car_step`` [s])."""
+    beam: BeamModel | None = None
+    damping: RayleighDamping | None = None
+    modes: BeamModes | ImportedModes
+    if isinstance(bridge, ImportedBridge):
+        modes = bridge.deck  # damped mode by mode (ImportedBridge.damping_ratios)
+    else:
+        beam = beam_model(bridge)
+        modes = beam_modes(beam, NUMBER_OF_BRIDGE_MODES)
+        damping = bridge_rayleigh(bridge, modes)
+    step = options.time_step or bridge_time_step(modes, car_step)
+    return _Deck(bridge, beam, modes, damping, options, gravity, step)
+
+
+@dataclass(frozen=True)
+class _Provenance:
+    """What every passage's result metadata tells of the scenario, gathered once.
+
+    Parameters
+    ----------
+    name : str
+        The scenario's name.
+    description : dict
+        Its inputs as plain data (:meth:`railbridge.scenario.Scenario.describe`).
+    file_sha256 : str or None
+        Its file's SHA-256.
+    """
+
+    name: str
+    description: dict[str, Any]
+    file_sha256: str | None
+
+    @classmethod
+    def of(cls, scenario: Scenario) -> _Provenance:
+        path = scenario.path
+        return cls(scenario.meta.name, scenario.describe(), file_hash(path) if path else None)
+
+    def describe(self, options: PassageOptions) -> dict[str, Any]:
+        """The scenario's description, with the ``[passage]`` options a passage ran with."""
+        return {**copy.deepcopy(self.description), "passage": dataclasses.asdict(options)}
+
+
+def _moving_loads(deck: _Deck, train_run: TrainRun, load_model: str) -> MovingLoads:
+    """The cars' loads in ``load_model`` on the deck's time grid."""
+    return passage_loads(
+        train_run,
+        span_length=deck.bridge.geometry.span_length,
+        track_eccentricity=deck.bridge.geometry.track_eccentricity,
+        load_model=load_model,
+        load_height=deck.options.load_height,
+        time_step=deck.step,
+        time_after=deck.options.time_after,
     )
 
 
-def _solve_bridge(
-    scenario: Scenario,
-    beam: BeamModel | None,
-    moving: MovingLoads,
-    step: float,
-    damping: RayleighDamping | None,
-) -> BridgeResponse | ModalResponse | ImportedResponse | ChainResponse:
-    passage = scenario.passage
-    if chain_fe(scenario):
+def _solve_bridge(deck: _Deck, moving: MovingLoads) -> DeckResponse:
+    """The deck's response to the moving loads, on its bridge model."""
+    options, bridge = deck.options, deck.bridge
+    if deck.chain_fe:
         return solve_chain_passage(
-            scenario.bridge.chain_decks, moving, step, scheme=passage.load_scheme
+            bridge.chain_decks, moving, deck.step, scheme=options.load_scheme
         )
-    if isinstance(scenario.bridge, ImportedBridge):
+    if isinstance(bridge, ImportedBridge):
         return solve_imported_passage(
-            scenario.bridge.deck, moving, step, damping_ratios=scenario.bridge.damping_ratios
+            bridge.deck, moving, deck.step, damping_ratios=bridge.damping_ratios
         )
-    common = {
-        "scheme": passage.load_scheme,
-        "damping": damping,
-        "gravity": scenario.conditions.gravity,
-    }
-    if passage.bridge_model == "modal":
+    common = {"scheme": options.load_scheme, "damping": deck.damping, "gravity": deck.gravity}
+    if options.bridge_model == "modal":
         return solve_modal_passage(
-            beam,
+            deck.beam,
             moving,
-            step,
-            cutoff_frequency=passage.cutoff_frequency,
-            integrator=passage.modal_integrator,
+            deck.step,
+            cutoff_frequency=options.cutoff_frequency,
+            integrator=options.modal_integrator,
             **common,
         )
-    return solve_passage(beam, moving, step, **common)
+    return solve_passage(deck.beam, moving, deck.step, **common)
 
 
 def span_deflections(
     bridge: Bridge | ImportedBridge,
     beam: BeamModel | None,
-    response: BridgeResponse | ModalResponse | ImportedResponse,
+    response: DeckResponse,
     *,
     single: bool = False,
 ) -> list[tuple[np.ndarray, float]] | None:
     """For a deck of several spans: each span's middle's vertical deflection, the train's part
-    (less its value at the first step, when the train is off the deck), with the span's length;
-    None for one span (its mid-span history is Table 4's) unless ``single``."""
+    (less its value at the first step, when the train is off the deck), with the span's length
+    [m]; None for one span (its mid-span history is Table 4's) unless ``single``.
+
+    ``beam`` is not read (the response reads its own deck); it stays for the callers that give
+    it.
+    """
     supports = bridge.geometry.support_positions
     if len(supports) < 3 and not single:
         return None
     middles = [(a + b) / 2 for a, b in zip(supports[:-1], supports[1:], strict=True)]
-    if isinstance(response, ImportedResponse | ChainResponse):
-        histories = [response.displacement(x) for x in middles]
-    else:
-        values = response.read(Readings.displacements(beam, middles, "uz"))
-        histories = [values[:, k] for k in range(len(middles))]
+    values = response.displacement_at(middles)
+    histories = [values[:, k] for k in range(len(middles))]
     lengths = [b - a for a, b in zip(supports[:-1], supports[1:], strict=True)]
     return [(h - h[0], length) for h, length in zip(histories, lengths, strict=True)]
 
@@ -407,12 +509,11 @@ def carbody_acceleration(train_run: TrainRun) -> float | None:
 
 
 def _result(
-    scenario: Scenario,
+    deck: _Deck,
+    provenance: _Provenance,
     train_run: TrainRun,
     moving: MovingLoads,
-    response: BridgeResponse | ModalResponse,
-    damping: RayleighDamping | None,
-    modes: BeamModes | ImportedModes,
+    response: DeckResponse,
     load_model: str,
     envelopes: bool,
     histories_only: bool = False,
@@ -420,34 +521,99 @@ def _result(
     """The reported histories, envelopes and provenance of a passage, and its deck acceleration;
     with ``histories_only`` (the comparison passage on the FE or the modal beam) the histories
     alone: no envelopes, and None for the deck acceleration along the span."""
-    if isinstance(response, ImportedResponse):
-        return _imported_result(scenario, train_run, moving, response, load_model)
-    if isinstance(response, ChainResponse):
-        return _chain_result(scenario, train_run, moving, response, load_model)
-    model = response.model
-    cutoff = counting_frequency(modes)
+    passage = _PassageRecord(deck, provenance, train_run, moving, response, load_model)
+    if deck.beam is None:  # a modes file, or a chain of FE decks
+        return _file_result(passage)
+    return _beam_result(passage, envelopes and not histories_only, histories_only)
+
+
+@dataclass(frozen=True)
+class _PassageRecord:
+    """A solved passage, what its result is made of."""
+
+    deck: _Deck
+    provenance: _Provenance
+    train_run: TrainRun
+    moving: MovingLoads
+    response: DeckResponse
+    load_model: str
+
+    def metadata(self, cutoff: float) -> dict[str, object]:
+        """The result's provenance: versions, the scenario, the steps, the solver's settings."""
+        response, train_run = self.response, self.train_run
+        return {
+            "railbridge": __version__,
+            "exudyn": response.metadata.get("exudyn_version"),
+            "load_model": self.load_model,
+            "bridge_model": self.deck.model_name,
+            "scenario": self.provenance.describe(self.deck.options),
+            "scenario_file_sha256": self.provenance.file_sha256,
+            "bridge_time_step_s": response.time_step,
+            "car_time_step_s": train_run.time_step,
+            "car_simulations": train_run.number_of_simulations,
+            "acceleration_cutoff_hz": cutoff,
+            "solver": response.metadata,
+            "train_position": "track position of the first car's centre [m]",
+        }
+
+    def result(
+        self,
+        histories: dict[str, np.ndarray],
+        along: dict[str, np.ndarray],
+        metadata: dict[str, object],
+        units: dict[str, str] | None = None,
+    ) -> Result:
+        """The named result: the histories at the response's times, with the first car's
+        centre along the track beside them."""
+        front = load_points(self.train_run.train.vehicle, self.load_model, "centre").x[0]
+        head = self.moving.position[:, 0] - front
+        time = self.response.time
+        units = {**units_of(ALL_HISTORIES), **(units or {})}
+        return Result(
+            time=time,
+            train_position=head[: time.size] if head.size >= time.size else head,
+            histories=histories,
+            units={name: units[name] for name in histories},
+            envelopes=along,
+            metadata=metadata,
+        )
+
+
+def _beam_readings(model: BeamModel, histories_only: bool, envelopes: bool) -> Readings:
+    """Everything a passage on our beam reports, as one set of readings (one pass over the
+    response): the reported histories, then (unless ``histories_only``) the acceleration at
+    every node, then (with ``envelopes``) the envelopes' section forces and deflection."""
     nodes_x = model.node_positions
-    n = nodes_x.size
     parts = [quantity_readings(model, ALL_HISTORIES)]
     if not histories_only:
         parts.append(Readings.accelerations(model, nodes_x))
-    envelopes = envelopes and not histories_only
     if envelopes:
         parts += [
             Readings.sections(model, nodes_x, components=ENVELOPE_FORCES),
             Readings.displacements(model, nodes_x, "uz"),
         ]
-    values = response.read(Readings.join(parts))  # one pass over the response for all of them
-    count = len(ALL_HISTORIES)
+    return Readings.join(parts)
+
+
+def _beam_result(
+    passage: _PassageRecord, envelopes: bool, histories_only: bool
+) -> tuple[Result, DeckAcceleration | None]:
+    """The passage on our beam (FE or modal): every reported history, and (unless
+    ``histories_only``) the deck acceleration along the span, counted and not, and the
+    envelopes (with ``envelopes``)."""
+    deck, response = passage.deck, passage.response
+    model = deck.beam
+    cutoff = counting_frequency(deck.modes)
+    values = response.read(_beam_readings(model, histories_only, envelopes))
+    count, n = len(ALL_HISTORIES), model.node_positions.size
     histories = quantity_histories(
         values[:, :count], ALL_HISTORIES, time_step=response.time_step, acceleration_cutoff=cutoff
     )
-    metadata = _metadata(scenario, train_run, response, load_model, cutoff)
-    metadata["rayleigh"] = {"alpha_1_s": damping.alpha, "beta_s": damping.beta}
-    along: dict[str, np.ndarray] = {"x": nodes_x}
+    metadata = passage.metadata(cutoff)
+    metadata["rayleigh"] = {"alpha_1_s": deck.damping.alpha, "beta_s": deck.damping.beta}
+    along: dict[str, np.ndarray] = {"x": model.node_positions}
     if histories_only:
-        named = _named_result(train_run, moving, response, load_model, histories, along, metadata)
-        return named, None
+        return passage.result(histories, along, metadata), None
     unfiltered = values[:, count : count + n]
     counted = low_pass(unfiltered, response.time_step, cutoff)
     fields = {"vertical acceleration": counted}
@@ -456,8 +622,52 @@ def _result(
         for k, (name, _) in enumerate(ENVELOPE_FIELDS[: len(ENVELOPE_FORCES)]):
             fields[name] = forces[:, k :: len(ENVELOPE_FORCES)]
         fields["vertical displacement"] = values[:, count + n + len(ENVELOPE_FORCES) * n :]
-    deck = _along(along, fields, counted, unfiltered, cutoff)
-    return _named_result(train_run, moving, response, load_model, histories, along, metadata), deck
+    deck_acceleration = _along(along, fields, counted, unfiltered, cutoff)
+    return passage.result(histories, along, metadata), deck_acceleration
+
+
+def _file_result(passage: _PassageRecord) -> tuple[Result, DeckAcceleration]:
+    """The passage on a modes file or a chain of FE decks: the reported quantities the response
+    carries, then every result it names (a file's sections and reactions, each deck's of a
+    chain), the deck's displacement and acceleration along its stations (counted to the deck's
+    counting frequency), the train's part."""
+    response = passage.response
+    cutoff = counting_frequency(passage.deck.modes)
+    histories = response.quantity_histories(ALL_HISTORIES, acceleration_cutoff=cutoff)
+    stations, displacement, unfiltered = response.along()
+    counted = low_pass(unfiltered, response.time_step, cutoff)
+    fields = {"vertical displacement": displacement, "vertical acceleration": counted}
+    along: dict[str, np.ndarray] = {"x": stations}
+    deck_acceleration = _along(along, fields, counted, unfiltered, cutoff)
+    named = response.named_histories()
+    metadata = passage.metadata(cutoff)
+    key, about = _file_provenance(passage.deck, response, histories)
+    metadata[key] = {**about, "file_results": list(named)}
+    histories.update({name: values for name, (values, _) in named.items()})
+    units = {name: unit for name, (_, unit) in named.items()}
+    return passage.result(histories, along, metadata, units), deck_acceleration
+
+
+def _file_provenance(
+    deck: _Deck, response: DeckResponse, histories: dict[str, np.ndarray]
+) -> tuple[str, dict[str, object]]:
+    """The metadata's entry of a passage on a modes file (``"imported_modes"``) or a chain of FE
+    decks (``"chain"``): where the modes or the decks come from, what is reported."""
+    bridge = deck.bridge
+    if deck.chain_fe:
+        return "chain", {
+            "method": response.metadata["method"],
+            "decks": response.metadata["decks"],
+            "histories": "the train's part (as the modal chain's)",
+        }
+    return "imported_modes", {
+        "file": bridge.modes.file,
+        "sha256": bridge.modes_sha256,
+        "modes": bridge.deck.number_of_modes,
+        "damping_ratios": bridge.damping_ratios.tolist(),
+        "histories": "the train's part (the deck's own weight is not in the modes)",
+        "not_carried": [item.name for item in ALL_HISTORIES if item.name not in histories],
+    }
 
 
 def _along(
@@ -481,249 +691,41 @@ def _along(
     )
 
 
-def _metadata(
-    scenario: Scenario,
-    train_run: TrainRun,
-    response: BridgeResponse | ModalResponse | ImportedResponse,
-    load_model: str,
-    cutoff: float,
-) -> dict[str, object]:
-    return {
-        "railbridge": __version__,
-        "exudyn": response.metadata.get("exudyn_version"),
-        "load_model": load_model,
-        "bridge_model": (
-            "fe (a chain of decks: each deck's beam)"
-            if isinstance(response, ChainResponse)
-            else "imported modes"
-            if isinstance(scenario.bridge, ImportedBridge)
-            else scenario.passage.bridge_model
-        ),
-        "scenario": scenario.describe(),
-        "scenario_file_sha256": file_hash(scenario.path) if scenario.path else None,
-        "bridge_time_step_s": response.time_step,
-        "car_time_step_s": train_run.time_step,
-        "car_simulations": train_run.number_of_simulations,
-        "acceleration_cutoff_hz": cutoff,
-        "solver": response.metadata,
-        "train_position": "track position of the first car's centre [m]",
-    }
-
-
-def _named_result(
-    train_run: TrainRun,
-    moving: MovingLoads,
-    response: BridgeResponse | ModalResponse | ImportedResponse,
-    load_model: str,
-    histories: dict[str, np.ndarray],
-    along: dict[str, np.ndarray],
-    metadata: dict[str, object],
-    units: dict[str, str] | None = None,
-) -> Result:
-    front = load_points(train_run.train.vehicle, load_model, "centre").x[0]
-    head = moving.position[:, 0] - front
-    units = {**units_of(ALL_HISTORIES), **(units or {})}
-    return Result(
-        time=response.time,
-        train_position=head[: response.time.size] if head.size >= response.time.size else head,
-        histories=histories,
-        units={name: units[name] for name in histories},
-        envelopes=along,
-        metadata=metadata,
-    )
-
-
-def _imported_result(
-    scenario: Scenario,
-    train_run: TrainRun,
-    moving: MovingLoads,
-    response: ImportedResponse,
-    load_model: str,
-) -> tuple[Result, DeckAcceleration]:
-    """The passage on imported modes: the histories the modes file carries, the deck's
-    displacement and acceleration along its stations (the file's line), the train's part."""
-    modes = response.modes
-    cutoff = modes.counting_frequency
-    histories = imported_histories(response, ALL_HISTORIES, acceleration_cutoff=cutoff)
-    stations = modes.stations[(modes.stations >= 0.0) & (modes.stations <= modes.span_length)]
-    shapes = modes.shape("vertical", stations)
-    unfiltered = response.accelerations @ shapes.T
-    counted = low_pass(unfiltered, response.time_step, cutoff)
-    fields = {
-        "vertical displacement": response.coordinates @ shapes.T,
-        "vertical acceleration": counted,
-    }
-    along: dict[str, np.ndarray] = {"x": stations}
-    deck = _along(along, fields, counted, unfiltered, cutoff)
-    metadata = _metadata(scenario, train_run, response, load_model, cutoff)
-    bridge = scenario.bridge
-    metadata["imported_modes"] = {
-        "file": bridge.modes.file,
-        "sha256": bridge.modes_sha256,
-        "modes": modes.number_of_modes,
-        "damping_ratios": bridge.damping_ratios.tolist(),
-        "histories": "the train's part (the deck's own weight is not in the modes)",
-        "not_carried": [item.name for item in ALL_HISTORIES if item.name not in histories],
-    }
-    # and every section force and reaction the file names, under its own name
-    extra = file_histories(response)
-    metadata["imported_modes"]["file_results"] = list(extra)
-    histories.update({name: values for name, (values, _) in extra.items()})
-    units = {name: unit for name, (_, unit) in extra.items()}
-    result = _named_result(
-        train_run, moving, response, load_model, histories, along, metadata, units
-    )
-    return result, deck
-
-
-def _chain_result(
-    scenario: Scenario,
-    train_run: TrainRun,
-    moving: MovingLoads,
-    response: ChainResponse,
-    load_model: str,
-) -> tuple[Result, DeckAcceleration]:
-    """The FE passage over a chain of decks: every deck's sections and bearings under the modal
-    chain's names, the deck's displacement and acceleration at every deck's nodes (counted to
-    the chain's counting frequency), the train's part."""
-    cutoff = scenario.bridge.deck.counting_frequency
-    stations, displacement, unfiltered = response.along()
-    counted = low_pass(unfiltered, response.time_step, cutoff)
-    fields = {"vertical displacement": displacement, "vertical acceleration": counted}
-    along: dict[str, np.ndarray] = {"x": stations}
-    deck = _along(along, fields, counted, unfiltered, cutoff)
-    metadata = _metadata(scenario, train_run, response, load_model, cutoff)
-    named = response.histories()
-    metadata["chain"] = {
-        "method": response.metadata["method"],
-        "decks": response.metadata["decks"],
-        "histories": "the train's part (as the modal chain's)",
-        "file_results": list(named),
-    }
-    histories = {name: values for name, (values, _) in named.items()}
-    units = {name: unit for name, (_, unit) in named.items()}
-    result = _named_result(
-        train_run, moving, response, load_model, histories, along, metadata, units
-    )
-    return result, deck
-
-
-def _moving_loads(
-    scenario: Scenario, train_run: TrainRun, load_model: str, step: float
-) -> MovingLoads:
-    passage = scenario.passage
-    return passage_loads(
-        train_run,
-        span_length=scenario.bridge.geometry.span_length,
-        track_eccentricity=scenario.bridge.geometry.track_eccentricity,
-        load_model=load_model,
-        load_height=passage.load_height,
-        time_step=step,
-        time_after=passage.time_after,
-    )
-
-
-def _passage(
-    scenario: Scenario,
-    train_run: TrainRun,
-    beam: BeamModel | None,
-    modes: BeamModes | ImportedModes,
-    damping: RayleighDamping | None,
-    step: float,
-    load_model: str,
-    note: _Notes,
-    envelopes: bool,
-    keep_response: bool = True,
-    moving: MovingLoads | None = None,
-) -> Passage:
-    if moving is None:
-        moving = _moving_loads(scenario, train_run, load_model, step)
-    note(
-        f"bridge passage: {moving.number_of_times - 1} steps of {step:.3g} s, "
-        f"{moving.number_of_loads} moving loads ({load_model}, "
-        f"{scenario.passage.load_scheme}) ..."
-    )
-    response = _solve_bridge(scenario, beam, moving, step, damping)
-    # the comparison passage (no response kept) is read for its histories only: no deck
-    # acceleration along the span either
-    result, deck = _result(
-        scenario,
-        train_run,
-        moving,
-        response,
-        damping,
-        modes,
-        load_model,
-        envelopes,
-        histories_only=not keep_response,
-    )
-    return Passage(load_model, moving, response if keep_response else None, result, deck)
-
-
 def _coupled_passage(
-    scenario: Scenario,
+    deck: _Deck,
+    provenance: _Provenance,
     train_run: TrainRun,
     uncoupled: Passage,
-    beam: BeamModel | None,
-    modes: BeamModes | ImportedModes,
-    damping: RayleighDamping | None,
-    step: float,
     envelopes: bool,
 ) -> tuple[Coupling, Passage]:
     """The cars on the deflecting deck, from the uncoupled passage (same load model, bridge
-    model and steps)."""
+    model and steps): the iteration, then the coupled passage's result."""
     load_model = uncoupled.load_model
     loads: list[MovingLoads] = []
 
-    def solve(run: TrainRun) -> BridgeResponse | ModalResponse:
-        loads[:] = [_moving_loads(scenario, run, load_model, step)]
-        return _solve_bridge(scenario, beam, loads[0], step, damping)
+    def solve(run: TrainRun) -> DeckResponse:
+        loads[:] = [_moving_loads(deck, run, load_model)]
+        return _solve_bridge(deck, loads[0])
 
     coarse_solve = None
-    if scenario.passage.bridge_model == "fe" and beam is not None:
+    if deck.options.bridge_model == "fe" and deck.beam is not None:
         # the iteration first converges on the modal bridge of the same beam (its solves are a
         # tenth of the FE one's), then goes on with the FE bridge from there
-        modal = dataclasses.replace(
-            scenario, passage=dataclasses.replace(scenario.passage, bridge_model="modal")
-        )
+        def coarse_solve(run: TrainRun) -> DeckResponse:
+            return _solve_bridge(deck.on("modal"), _moving_loads(deck, run, load_model))
 
-        def coarse_solve(run: TrainRun) -> BridgeResponse | ModalResponse:
-            moving = _moving_loads(scenario, run, load_model, step)
-            return _solve_bridge(modal, beam, moving, step, damping)
-
-    geometry = scenario.bridge.geometry
     coupling = couple_train(
         train_run,
         uncoupled.response,
         solve,
         head=uncoupled.result.train_position,  # the first car's centre at the bridge's steps
-        eccentricity=geometry.track_eccentricity,
-        height=scenario.passage.load_height,
+        eccentricity=deck.bridge.geometry.track_eccentricity,
+        height=deck.options.load_height,
         coarse_solve=coarse_solve,
     )
-    result, deck = _result(
-        scenario,
-        coupling.train_run,
-        loads[0],
-        coupling.response,
-        damping,
-        modes,
-        load_model,
-        envelopes,
-    )
-    tensile = {k: v for k, v in coupling.unloading().items() if v["tensile"]}
-    if tensile:
-        warnings.warn(
-            f"scenario {scenario.meta.name!r}, coupled: the contact force would become tensile "
-            "(contact is assumed never lost) at "
-            + "; ".join(
-                f"{name} of car {row['car']}, {row['time_s']:.3f} s into its run, track "
-                f"position {row['wheel_position_m']:.2f} m"
-                for name, row in tensile.items()
-            ),
-            RailbridgeWarning,
-            stacklevel=3,
-        )
+    record = (deck, provenance, coupling.train_run, loads[0], coupling.response, load_model)
+    result, deck_acceleration = _result(*record, envelopes)
+    _warn_tensile(provenance.name, coupling)
     result.metadata["interaction"] = {
         "method": "coupled, by iteration on the deck's motion under the wheels",
         "iterations": coupling.iterations,
@@ -731,7 +733,25 @@ def _coupled_passage(
         "modal_bridge_iterations_first": coupling.coarse_iterations,
         "tolerance": coupling.tolerance,
     }
-    return coupling, Passage(load_model, loads[0], coupling.response, result, deck)
+    passage = Passage(load_model, loads[0], coupling.response, result, deck_acceleration)
+    return coupling, passage
+
+
+def _warn_tensile(name: str, coupling: Coupling) -> None:
+    """Warn of every wheel whose contact force the coupled passage would make tensile."""
+    tensile = {k: v for k, v in coupling.unloading().items() if v["tensile"]}
+    if tensile:
+        warnings.warn(
+            f"scenario {name!r}, coupled: the contact force would become tensile "
+            "(contact is assumed never lost) at "
+            + "; ".join(
+                f"{wheel} of car {row['car']}, {row['time_s']:.3f} s into its run, track "
+                f"position {row['wheel_position_m']:.2f} m"
+                for wheel, row in tensile.items()
+            ),
+            RailbridgeWarning,
+            stacklevel=5,
+        )
 
 
 class _Notes:
@@ -750,15 +770,237 @@ class _Notes:
             self.progress(message)
 
 
-def _check_time_step(scenario: Scenario) -> None:
+class _Passages:
+    """The passages of one run on one deck: the scenario's own load model, the other one and
+    the comparison's bridge model, the scenario's own loads built once per car run.
+
+    Parameters
+    ----------
+    deck : _Deck
+    provenance : _Provenance
+    note : _Notes
+    compared_on : {"fe", "modal"}
+        The bridge model of the load models' comparison.
+    """
+
+    def __init__(
+        self, deck: _Deck, provenance: _Provenance, note: _Notes, compared_on: str
+    ) -> None:
+        self.deck, self.provenance, self.note = deck, provenance, note
+        self.load_model = deck.options.load_model
+        self.other = "wheels" if self.load_model == "condensed" else "condensed"
+        self.compared = deck.on(compared_on)
+        # the scenario's own load model again when the comparison's bridge model is another one
+        # (a deck of imported modes runs on them in either; a chain of beam decks does not)
+        self.rerun = compared_on != deck.options.bridge_model and (
+            deck.beam is not None or deck.chain_fe or self.compared.chain_fe
+        )
+        self.own_loads: list[tuple[TrainRun, MovingLoads]] = []
+
+    def loads(self, run: TrainRun, model: str) -> MovingLoads:
+        """A load model's loads of a run; the scenario's own computed once a run: its passage
+        on the comparison's bridge model and its own passage take the same (bridge models
+        do not change a passage's loads)."""
+        if model != self.load_model:
+            return _moving_loads(self.deck, run, model)
+        for known, loads in self.own_loads:
+            if known is run:
+                return loads
+        loads = _moving_loads(self.deck, run, model)
+        self.own_loads.append((run, loads))
+        return loads
+
+    def passage(
+        self, deck: _Deck, run: TrainRun, load_model: str, *, envelopes: bool, kept: bool
+    ) -> Passage:
+        """One load model's passage on ``deck``: the loads, the deck's response, the result;
+        without ``kept`` (a comparison) its histories alone, the response not kept."""
+        moving = self.loads(run, load_model)
+        self.note(
+            f"bridge passage: {moving.number_of_times - 1} steps of {deck.step:.3g} s, "
+            f"{moving.number_of_loads} moving loads ({load_model}, "
+            f"{deck.options.load_scheme}) ..."
+        )
+        response = _solve_bridge(deck, moving)
+        # the comparison passage is read for its histories only: no deck acceleration along
+        # the span either
+        record = (deck, self.provenance, run, moving, response, load_model)
+        result, deck_acceleration = _result(*record, envelopes, histories_only=not kept)
+        return Passage(load_model, moving, response if kept else None, result, deck_acceleration)
+
+    def main(self, run: TrainRun, envelopes: bool) -> Passage:
+        """The scenario's own passage (its response kept)."""
+        passage = self.passage(self.deck, run, self.load_model, envelopes=envelopes, kept=True)
+        self.own_loads.clear()  # the passage holds them
+        self.note("  done", timed=True)
+        return passage
+
+    def comparison(self, run: TrainRun, model: str) -> Passage:
+        """A load model's passage on the comparison's bridge model, its result alone (the loads
+        are the largest part of it: 23 MB for the paper's wheels)."""
+        which = "other " if model == self.other else ""
+        self.note(f"the {which}load model ({model}, {self.compared.options.bridge_model}) ...")
+        passage = self.passage(self.compared, run, model, envelopes=False, kept=False)
+        self.note("  done", timed=True)
+        return dataclasses.replace(passage, moving_loads=None)
+
+    def comparisons(self, run: TrainRun) -> tuple[Passage, Passage | None]:
+        """The other load model's passage, and the scenario's own on the comparison's bridge
+        model when that is another one (``ScenarioRun.alternative``, ``comparison_base``)."""
+        other = self.comparison(run, self.other)
+        return other, self.comparison(run, self.load_model) if self.rerun else None
+
+
+def _checked_extent(
+    scenario: Scenario, compare_load_models: bool, comparison_bridge_model: str | None
+) -> str:
+    """Refuse what the run cannot do (a bad comparison model, a fixed step leaving too few
+    steps, the coupled interaction where it does not apply, a run over the memory budget);
+    return what the cars' runs must cover (:func:`railbridge.vehicles.train_run.run_train`'s
+    ``extent``)."""
+    where = f"scenario {scenario.meta.name!r}"
+    options = scenario.passage
+    if comparison_bridge_model is not None:
+        choice("comparison_bridge_model", comparison_bridge_model, BRIDGE_MODELS)
     span = scenario.bridge.geometry.span_length
-    passage_time = (scenario.train.length + span) / scenario.conditions.speed
-    fixed_step = scenario.passage.time_step
+    _check_time_step(options.time_step, (scenario.train.length + span) / scenario.conditions.speed)
+    check_interaction(options, scenario.vehicle_run, where=where)
+    coupled = options.interaction == "coupled"
+    chain = isinstance(scenario.bridge, ImportedBridge) and bool(scenario.bridge.chain_decks)
+    if coupled and chain and options.bridge_model == "fe":
+        raise ParameterError(
+            f"{where}: [passage] interaction = 'coupled' on a chain of decks runs on the "
+            "chain's modes: set bridge_model = 'modal' (the FE model of a chain is uncoupled "
+            "only)"
+        )
+    # the coupled cars feel the deck under every wheel: their runs cover the wheels' positions
+    narrow = options.load_model == "condensed" and not compare_load_models and not coupled
+    extent = "centre" if narrow else "wheels"
+    budget = estimate_run(
+        scenario.train,
+        scenario.irregularities,
+        scenario.bridge,
+        speed=scenario.conditions.speed,
+        vehicle_run=scenario.vehicle_run,
+        passage=options,
+        extent=extent,
+    )
+    check_estimate(budget, where=where)
+    return extent
+
+
+def _check_time_step(fixed_step: float | None, passage_time: float) -> None:
+    """Refuse a fixed bridge step [s] leaving fewer than :data:`MINIMUM_PASSAGE_STEPS` for the
+    passage of ``passage_time`` [s]."""
     if fixed_step is not None and fixed_step > passage_time / MINIMUM_PASSAGE_STEPS:
         raise ParameterError(
             f"passage.time_step = {fixed_step:g} s leaves fewer than {MINIMUM_PASSAGE_STEPS} "
             f"steps for the {passage_time:.3g} s passage [s]"
         )
+
+
+def _couple(
+    passages: _Passages, train_run: TrainRun, passage: Passage, envelopes: bool
+) -> tuple[Coupling, Passage, Passage, float | None]:
+    """The cars on the deflecting deck from the uncoupled passage: (the coupling, the coupled
+    passage, the uncoupled one without its response, the uncoupled cars' carbody
+    acceleration [m/s^2])."""
+    note = passages.note
+    note("the cars on the deflecting deck (coupled, by iteration) ...")
+    uncoupled_carbody = carbody_acceleration(train_run)
+    coupling, coupled = _coupled_passage(
+        passages.deck, passages.provenance, train_run, passage, envelopes
+    )
+    residual = coupling.residuals[-1]
+    note(f"  converged in {coupling.iterations} iterations ({residual:.1e})", timed=True)
+    return coupling, coupled, dataclasses.replace(passage, response=None), uncoupled_carbody
+
+
+@dataclass(frozen=True)
+class _Passed:
+    """What a run's passages gave (the fields of :class:`ScenarioRun` of the same names)."""
+
+    train_run: TrainRun
+    passage: Passage
+    alternative: Passage | None = None
+    comparison_base: Passage | None = None
+    uncoupled: Passage | None = None
+    coupling: Coupling | None = None
+    uncoupled_carbody_acceleration: float | None = None
+
+
+def _run_passages(
+    passages: _Passages, train_run: TrainRun, *, coupled: bool, compare: bool, envelopes: bool
+) -> _Passed:
+    """The scenario's passage (and with ``coupled`` the cars then riding on the deflecting
+    deck), and with ``compare`` the load models' comparison (of the coupled cars' loads when
+    coupled)."""
+    # first: the comparisons' temporaries are freed before the main passage's response is made
+    early = compare and not coupled
+    alternative, comparison_base = passages.comparisons(train_run) if early else (None, None)
+    # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
+    passage = passages.main(train_run, envelopes and not coupled)
+    if not coupled:
+        return _Passed(train_run, passage, alternative, comparison_base)
+    coupling, coupled_passage, uncoupled, carbody = _couple(passages, train_run, passage, envelopes)
+    if compare:  # the coupled cars' loads
+        alternative, comparison_base = passages.comparisons(coupling.train_run)
+    return _Passed(
+        coupling.train_run,
+        coupled_passage,
+        alternative,
+        comparison_base,
+        uncoupled,
+        coupling,
+        carbody,
+    )
+
+
+def _rigid_deck_runs(scenario: Scenario, extent: str, note: _Notes) -> TrainRun:
+    """The cars on the rigid deck (:func:`railbridge.vehicles.train_run.run_train`)."""
+    note(f"cars on the rigid deck: {scenario.train.number_of_cars} cars ...")
+    train_run = run_train(
+        scenario.train,
+        scenario.irregularities,
+        speed=scenario.conditions.speed,
+        span_length=scenario.bridge.geometry.span_length,
+        gravity=scenario.conditions.gravity,
+        options=scenario.vehicle_run,
+        extent=extent,
+    )
+    steps = f"{train_run.number_of_simulations} simulation(s), step {train_run.time_step:.3g} s"
+    note(f"  {steps}", timed=True)
+    return train_run
+
+
+def _assessed(scenario: Scenario, deck: _Deck, passed: _Passed, note: _Notes) -> ScenarioRun:
+    """The run's assessment (:func:`railbridge.assessment.assess.assess_passage`), and the run."""
+    passage = passed.passage
+    carbody = carbody_acceleration(passed.train_run)
+    assessment = assess_passage(
+        scenario,
+        passage.result.histories,
+        deck_acceleration=passage.deck_acceleration,
+        carbody_acceleration=carbody,
+        span_deflections=span_deflections(deck.bridge, deck.beam, passage.response),
+    )
+    note("assessment done", timed=True)
+    car_modes = vehicle_modes(
+        scenario.train.vehicle,
+        gravity=scenario.conditions.gravity,
+        gravity_stiffness=scenario.vehicle_run.gravity_stiffness,
+    )
+    fields = {field.name: getattr(passed, field.name) for field in dataclasses.fields(passed)}
+    return ScenarioRun(
+        scenario=scenario,
+        beam=deck.beam,
+        bridge_modes=deck.modes,
+        damping=deck.damping,
+        vehicle_modes=car_modes,
+        carbody_acceleration=carbody,
+        assessment=assessment,
+        **fields,
+    )
 
 
 def run_scenario(
@@ -782,174 +1024,33 @@ def run_scenario(
         Also solve the bridge under the other load model (condensed or wheel by wheel), from the
         same car runs, for :meth:`ScenarioRun.load_model_difference`.
     comparison_bridge_model : {"fe", "modal"} or None
-        The bridge model of that comparison; None: the scenario's own (``passage.bridge_model``).
-        On another one than the scenario's, both load models run on it (the scenario's own
-        again, :attr:`ScenarioRun.comparison_base`), so that their difference is the load
-        model's alone. ``"modal"`` beside an FE run: the beam's modes to the cutoff with the
-        static correction (on the paper's three scenarios, every maximum of both load models
-        within 0.11 % of the FE bridge's peak, the relative differences within 0.1 percentage
-        points: tests/test_load_model_comparison.py), in a fifth of the FE passage's time. An
-        imported deck runs on its modes whatever the choice.
+        The bridge model of that comparison; None: the scenario's own. On another one than the
+        scenario's, both load models run on it (:attr:`ScenarioRun.comparison_base`), so that
+        their difference is the load model's alone. An imported deck runs on its modes.
     envelopes : bool
-        Compute the envelopes of the section forces and the deflection along the span (the
-        deck acceleration's is always computed: its peak is checked); studies leave them out.
+        Compute the envelopes along the span of the section forces and the deflection (the
+        deck acceleration's always: its peak is checked); studies leave them out.
+
+    Raises
+    ------
+    ParameterError
+        A scenario the run cannot do (:func:`_checked_extent`).
     """
     note = _Notes(progress)
-    if comparison_bridge_model is not None:
-        choice("comparison_bridge_model", comparison_bridge_model, BRIDGE_MODELS)
-    _check_time_step(scenario)
-    check_interaction(
-        scenario.passage, scenario.vehicle_run, where=f"scenario {scenario.meta.name!r}"
-    )
-    if chain_fe(scenario) and scenario.passage.interaction == "coupled":
-        raise ParameterError(
-            f"scenario {scenario.meta.name!r}: [passage] interaction = 'coupled' on a chain of "
-            "decks runs on the chain's modes: set bridge_model = 'modal' (the FE model of a "
-            "chain is uncoupled only)"
-        )
-    bridge = scenario.bridge
-    load_model = scenario.passage.load_model
-    coupled = scenario.passage.interaction == "coupled"
-    # the coupled cars feel the deck under every wheel: their runs cover the wheels' positions
-    narrow = load_model == "condensed" and not compare_load_models and not coupled
-    extent = "centre" if narrow else "wheels"
-    check_budget(scenario, where=f"scenario {scenario.meta.name!r}", extent=extent)
-    note(f"cars on the rigid deck: {scenario.train.number_of_cars} cars ...")
-    train_run = run_train(
-        scenario.train,
-        scenario.irregularities,
-        speed=scenario.conditions.speed,
-        span_length=bridge.geometry.span_length,
-        gravity=scenario.conditions.gravity,
-        options=scenario.vehicle_run,
-        extent=extent,
-    )
-    note(
-        f"  {train_run.number_of_simulations} simulation(s), step {train_run.time_step:.3g} s",
-        timed=True,
-    )
-    beam: BeamModel | None = None
-    damping: RayleighDamping | None = None
-    modes: BeamModes | ImportedModes
-    if isinstance(bridge, ImportedBridge):
-        modes = bridge.deck  # damped mode by mode (ImportedBridge.damping_ratios)
-    else:
-        beam = beam_model(bridge)
-        modes = beam_modes(beam, NUMBER_OF_BRIDGE_MODES)
-        damping = bridge_rayleigh(bridge, modes)
-    step = scenario.passage.time_step or bridge_time_step(modes, train_run.time_step)
-    other = "wheels" if load_model == "condensed" else "condensed"
-    compared_on = comparison_bridge_model or scenario.passage.bridge_model
-    comparison_scenario = dataclasses.replace(
-        scenario, passage=dataclasses.replace(scenario.passage, bridge_model=compared_on)
-    )
-    # the scenario's own load model again when the comparison's bridge model is another one
-    # (a deck of imported modes runs on them in either; a chain of beam decks does not)
-    rerun = compared_on != scenario.passage.bridge_model and (
-        beam is not None or chain_fe(scenario) or chain_fe(comparison_scenario)
-    )
-
-    own_loads: list[tuple[TrainRun, MovingLoads]] = []
-
-    def moving_loads(run: TrainRun, model: str) -> MovingLoads:
-        """A load model's loads of a run; the scenario's own computed once a run: its passage
-        on the comparison's bridge model and its own passage take the same (bridge models
-        do not change a passage's loads)."""
-        if model != load_model:
-            return _moving_loads(scenario, run, model, step)
-        for known, loads in own_loads:
-            if known is run:
-                return loads
-        loads = _moving_loads(scenario, run, model, step)
-        own_loads.append((run, loads))
-        return loads
-
-    def comparison(run: TrainRun, model: str) -> Passage:
-        note(f"the {'other ' if model == other else ''}load model ({model}, {compared_on}) ...")
-        passage = _passage(
-            comparison_scenario,
-            run,
-            beam,
-            modes,
-            damping,
-            step,
-            model,
-            note,
-            False,
-            False,
-            moving=moving_loads(run, model),
-        )
-        note("  done", timed=True)
-        # its result alone: the loads are the largest part of it (23 MB for the paper's wheels)
-        return dataclasses.replace(passage, moving_loads=None)
-
-    def comparisons(run: TrainRun) -> tuple[Passage, Passage | None]:
-        """The other load model's passage, and the scenario's own on the comparison's bridge
-        model when that is another one (``ScenarioRun.alternative``, ``comparison_base``)."""
-        return comparison(run, other), comparison(run, load_model) if rerun else None
-
-    alternative = comparison_base = None
-    if compare_load_models and not coupled:
-        # first: its temporaries (the other load model's loads, the deck's fields) are freed
-        # before the main passage's response, which the run keeps, is made
-        alternative, comparison_base = comparisons(train_run)
-    # coupled, this first (uncoupled) passage is reported by its maxima: no envelopes for it
-    passage = _passage(
-        scenario,
+    extent = _checked_extent(scenario, compare_load_models, comparison_bridge_model)
+    train_run = _rigid_deck_runs(scenario, extent, note)
+    options = scenario.passage
+    deck = _deck(scenario.bridge, options, scenario.conditions.gravity, train_run.time_step)
+    compared_on = comparison_bridge_model or options.bridge_model
+    passages = _Passages(deck, _Provenance.of(scenario), note, compared_on)
+    passed = _run_passages(
+        passages,
         train_run,
-        beam,
-        modes,
-        damping,
-        step,
-        load_model,
-        note,
-        envelopes and not coupled,
-        moving=moving_loads(train_run, load_model),
+        coupled=options.interaction == "coupled",
+        compare=compare_load_models,
+        envelopes=envelopes,
     )
-    own_loads.clear()  # the passage holds them
-    note("  done", timed=True)
-    uncoupled = coupling = uncoupled_carbody = None
-    if coupled:
-        note("the cars on the deflecting deck (coupled, by iteration) ...")
-        uncoupled_carbody = carbody_acceleration(train_run)
-        coupling, coupled_passage = _coupled_passage(
-            scenario, train_run, passage, beam, modes, damping, step, envelopes
-        )
-        uncoupled = dataclasses.replace(passage, response=None)
-        passage, train_run = coupled_passage, coupling.train_run
-        residual = coupling.residuals[-1]
-        note(f"  converged in {coupling.iterations} iterations ({residual:.1e})", timed=True)
-    if compare_load_models and coupled:  # the coupled cars' loads
-        alternative, comparison_base = comparisons(train_run)
-    carbody = carbody_acceleration(train_run)
-    assessment = assess_passage(
-        scenario,
-        passage.result.histories,
-        deck_acceleration=passage.deck_acceleration,
-        carbody_acceleration=carbody,
-        span_deflections=span_deflections(bridge, beam, passage.response),
-    )
-    note("assessment done", timed=True)
-    return ScenarioRun(
-        scenario=scenario,
-        train_run=train_run,
-        beam=beam,
-        bridge_modes=modes,
-        damping=damping,
-        vehicle_modes=vehicle_modes(
-            scenario.train.vehicle,
-            gravity=scenario.conditions.gravity,
-            gravity_stiffness=scenario.vehicle_run.gravity_stiffness,
-        ),
-        carbody_acceleration=carbody,
-        passage=passage,
-        assessment=assessment,
-        alternative=alternative,
-        comparison_base=comparison_base,
-        uncoupled=uncoupled,
-        coupling=coupling,
-        uncoupled_carbody_acceleration=uncoupled_carbody,
-    )
+    return _assessed(scenario, deck, passed, note)
 
 
 def assess(run: ScenarioRun) -> Assessment:

@@ -4,8 +4,9 @@ A mistyped unit can turn a one-second run into one that allocates terabytes (a s
 2e-5 m/s instead of km/h, a notch of 5e-8 m, 72 000 elements). :func:`estimate` counts, from
 the scenario's parameters alone (closed forms, no simulation, no eigen-analysis), the steps of
 the cars' rigid-deck runs and of the bridge passage and the memory the largest arrays take;
-:func:`check_budget` refuses a scenario whose estimate exceeds the memory limit, naming what
-drives it, and warns when it is large.
+:func:`check_estimate` refuses a run whose estimate exceeds the memory limit, naming what drives
+it, and warns when it is large. :func:`estimate_run` takes the models and options it needs;
+:func:`estimate` and :func:`check_budget` take a whole scenario.
 
 The estimate follows the chain's own choices (:func:`railbridge.vehicles.rigid_deck.run_time_step`,
 :func:`railbridge.vehicles.train_run.run_extent`, :func:`railbridge.analysis.bridge_time_step`
@@ -25,14 +26,16 @@ import math
 import os
 import warnings
 from dataclasses import dataclass
+from typing import Any
 
 from .bridge.modes import resolving_step
 from .closed_form import bending_frequency
 from .codes.en1990 import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
 from .loads.load_models import passage_window
-from .scenario import Scenario
+from .scenario import PassageOptions, Scenario
 from .vehicles.rigid_deck import run_time_step
+from .vehicles.run_options import RunOptions
 from .vehicles.train_run import distinct_runs, run_extent
 
 __all__ = [
@@ -41,7 +44,9 @@ __all__ = [
     "Estimate",
     "check_budget",
     "check_eigen_analysis",
+    "check_estimate",
     "estimate",
+    "estimate_run",
     "memory_limits",
 ]
 
@@ -162,16 +167,18 @@ def _default_limit_gb() -> float:
     return min(DEFAULT_MEMORY_LIMIT_GB, 0.5 * physical)
 
 
-def _bridge_step(scenario: Scenario, car_step: float) -> float:
-    if scenario.passage.time_step is not None:
-        return scenario.passage.time_step
-    if hasattr(scenario.bridge, "deck"):  # imported modes: their own counting frequency
-        return resolving_step(scenario.bridge.deck.counting_frequency, car_step)
-    section = scenario.bridge.section
+def _bridge_step(bridge: Any, fixed_step: float | None, car_step: float) -> float:
+    """The passage's step [s]: the scenario's, else the chain's choice on the deck's
+    frequencies (a modes file's counting frequency, our beam's from the closed form)."""
+    if fixed_step is not None:
+        return fixed_step
+    if hasattr(bridge, "deck"):  # imported modes: their own counting frequency
+        return resolving_step(bridge.deck.counting_frequency, car_step)
+    section = bridge.section
     first = bending_frequency(
         1,
-        scenario.bridge.geometry.span_length,
-        scenario.bridge.material.elastic_modulus * section.vertical_bending_inertia,
+        bridge.geometry.span_length,
+        bridge.material.elastic_modulus * section.vertical_bending_inertia,
         section.mass_per_length,
     )
     highest = en1990_acceleration_frequency(
@@ -180,61 +187,87 @@ def _bridge_step(scenario: Scenario, car_step: float) -> float:
     return resolving_step(highest, car_step)
 
 
-def estimate(scenario: Scenario, *, extent: str = "wheels") -> Estimate:
-    """What :func:`railbridge.analysis.run_scenario` will need for this scenario (see the
-    module docstring); no simulation is run.
-
-    Parameters
-    ----------
-    scenario : Scenario
-    extent : {"wheels", "centre"}
-        What the cars' runs cover (:func:`railbridge.vehicles.train_run.run_train`).
-    """
-    train = scenario.train
+def _car_runs(
+    train: Any, irregularities: Any, span: float, speed: float, options: RunOptions, extent: str
+) -> tuple[float, int, int, float]:
+    """The cars' rigid-deck runs: (their step [s], steps of one run, runs, memory [bytes])."""
     vehicle = train.vehicle
-    speed = scenario.conditions.speed
-    span = scenario.bridge.geometry.span_length
     with warnings.catch_warnings():
         # the run itself gives the step's warnings
         warnings.simplefilter("ignore", RailbridgeWarning)
-        car_step = run_time_step(
-            vehicle, scenario.irregularities, speed=speed, options=scenario.vehicle_run
-        )
-    start, end = run_extent(train, scenario.irregularities, span_length=span, extent=extent)
-    car_steps = math.ceil((end - start + scenario.vehicle_run.run_in) / (speed * car_step))
-    simulations = distinct_runs(train, scenario.irregularities)
-    wheels = len(vehicle.wheels())
-    bodies = len(vehicle.bodies())
+        car_step = run_time_step(vehicle, irregularities, speed=speed, options=options)
+    start, end = run_extent(train, irregularities, span_length=span, extent=extent)
+    car_steps = math.ceil((end - start + options.run_in) / (speed * car_step))
+    simulations = distinct_runs(train, irregularities)
+    wheels, bodies = len(vehicle.wheels()), len(vehicle.bodies())
     per_car_step = CAR_ARRAYS_PER_WHEEL * wheels + CAR_ARRAYS_PER_BODY * bodies
-    car_memory = simulations * (car_steps + 1) * per_car_step * BYTES_PER_NUMBER
+    memory = simulations * (car_steps + 1) * per_car_step * BYTES_PER_NUMBER
+    return car_step, car_steps, simulations, float(memory)
 
-    deck = getattr(scenario.bridge, "deck", None)  # imported modes
-    if deck is None:
-        nodes = scenario.bridge.geometry.number_of_elements + 1
-        dofs = 6 * nodes
-    else:
-        nodes, dofs = deck.stations.size, deck.number_of_modes
-    bridge_step = _bridge_step(scenario, car_step)
-    _, duration = passage_window(
-        train, scenario.passage.load_model, span, speed, scenario.passage.time_after
-    )
-    bridge_steps = math.ceil(duration / bridge_step)
+
+def _passage_memory(
+    train: Any, deck: Any, passage: PassageOptions, span: float, sizes: tuple[int, int, int]
+) -> float:
+    """The passage's largest arrays [bytes], its loads' included: ``sizes`` are (steps, nodes,
+    DOFs) of the passage; ``deck`` a modes file's modes, or None for our beam."""
+    bridge_steps, nodes, dofs = sizes
+    wheels = len(train.vehicle.wheels())
     if deck is not None:
         # the modal coordinates and their rates, the generalised forces of each kind of load,
         # and the shapes at the loads on the deck (a share span / (span + train) of them)
-        per_car = 1 if scenario.passage.load_model == "condensed" else len(vehicle.wheels())
+        per_car = 1 if passage.load_model == "condensed" else wheels
         loads_on = train.number_of_cars * max(1, per_car)
         loads_on *= min(1.0, span / (span + train.length))
-        passage = (FE_ARRAYS + 5) * (bridge_steps + 1) * dofs * BYTES_PER_NUMBER
-        passage += IMPORTED_SHAPE_ARRAYS * (bridge_steps + 1) * loads_on * dofs * BYTES_PER_NUMBER
-    elif scenario.passage.bridge_model == "fe":
-        passage = FE_ARRAYS * (bridge_steps + 1) * dofs * BYTES_PER_NUMBER
+        memory = (FE_ARRAYS + 5) * (bridge_steps + 1) * dofs * BYTES_PER_NUMBER
+        memory += IMPORTED_SHAPE_ARRAYS * (bridge_steps + 1) * loads_on * dofs * BYTES_PER_NUMBER
+    elif passage.bridge_model == "fe":
+        memory = FE_ARRAYS * (bridge_steps + 1) * dofs * BYTES_PER_NUMBER
     else:
         # the modes kept are at most the DOFs; their histories and the envelope readings
-        passage = FE_ARRAYS * (bridge_steps + 1) * min(dofs, 3 * nodes) * BYTES_PER_NUMBER
-    passage += (bridge_steps + 1) * nodes * ENVELOPE_FIELDS * BYTES_PER_NUMBER
+        memory = FE_ARRAYS * (bridge_steps + 1) * min(dofs, 3 * nodes) * BYTES_PER_NUMBER
+    memory += (bridge_steps + 1) * nodes * ENVELOPE_FIELDS * BYTES_PER_NUMBER
     loads_per_step = 5 * train.number_of_cars * max(1, wheels)
-    loads = (bridge_steps + 1) * loads_per_step * BYTES_PER_NUMBER
+    return float(memory + (bridge_steps + 1) * loads_per_step * BYTES_PER_NUMBER)
+
+
+def estimate_run(
+    train: Any,
+    irregularities: Any,
+    bridge: Any,
+    *,
+    speed: float,
+    vehicle_run: RunOptions,
+    passage: PassageOptions,
+    extent: str = "wheels",
+) -> Estimate:
+    """What :func:`railbridge.analysis.run_scenario` will need for a scenario of these
+    models and options (see the module docstring); no simulation is run.
+
+    Parameters
+    ----------
+    train, irregularities, bridge
+        The scenario's models (:class:`~railbridge.bridge.imported.ImportedBridge` too).
+    speed : float
+        [m/s].
+    vehicle_run, passage : RunOptions, PassageOptions
+        The scenario's ``[vehicle_run]`` and ``[passage]`` tables.
+    extent : {"wheels", "centre"}
+        What the cars' runs cover (:func:`railbridge.vehicles.train_run.run_train`).
+    """
+    span = bridge.geometry.span_length
+    car_step, car_steps, simulations, car_memory = _car_runs(
+        train, irregularities, span, speed, vehicle_run, extent
+    )
+    deck = getattr(bridge, "deck", None)  # imported modes
+    if deck is None:
+        nodes = bridge.geometry.number_of_elements + 1
+        dofs = 6 * nodes
+    else:
+        nodes, dofs = deck.stations.size, deck.number_of_modes
+    bridge_step = _bridge_step(bridge, passage.time_step, car_step)
+    _, duration = passage_window(train, passage.load_model, span, speed, passage.time_after)
+    bridge_steps = math.ceil(duration / bridge_step)
+    memory = _passage_memory(train, deck, passage, span, (bridge_steps, nodes, dofs))
     return Estimate(
         car_time_step=car_step,
         car_steps=car_steps,
@@ -243,10 +276,23 @@ def estimate(scenario: Scenario, *, extent: str = "wheels") -> Estimate:
         bridge_steps=bridge_steps,
         bridge_dofs=dofs,
         memory={
-            "car runs": float(car_memory),
+            "car runs": car_memory,
             "eigen-analysis": 0.0 if deck is not None else _eigen_memory(dofs),
-            "passage": float(passage + loads),
+            "passage": memory,
         },
+    )
+
+
+def estimate(scenario: Scenario, *, extent: str = "wheels") -> Estimate:
+    """:func:`estimate_run` of a scenario's models and options."""
+    return estimate_run(
+        scenario.train,
+        scenario.irregularities,
+        scenario.bridge,
+        speed=scenario.conditions.speed,
+        vehicle_run=scenario.vehicle_run,
+        passage=scenario.passage,
+        extent=extent,
     )
 
 
@@ -279,19 +325,24 @@ def check_eigen_analysis(bridge, *, where: str = "bridge") -> float:
 def check_budget(
     scenario: Scenario, *, where: str = "scenario", extent: str = "wheels"
 ) -> Estimate:
-    """Refuse a scenario whose run would exceed the memory limit; warn when it is large.
+    """:func:`check_estimate` of a scenario's :func:`estimate` (``extent`` as there)."""
+    return check_estimate(estimate(scenario, extent=extent), where=where)
+
+
+def check_estimate(found: Estimate, *, where: str = "scenario") -> Estimate:
+    """Refuse a run whose estimate exceeds the memory limit; warn when it is large.
 
     Parameters
     ----------
-    scenario : Scenario
+    found : Estimate
+        From :func:`estimate_run` (or :func:`estimate`).
     where : str
         What to call the scenario in the message (its file, a sweep row).
-    extent : {"wheels", "centre"}
-        What the cars' runs cover (as :func:`estimate`).
 
     Returns
     -------
     Estimate
+        ``found``.
 
     Raises
     ------
@@ -303,7 +354,6 @@ def check_budget(
     RailbridgeWarning
         Above the warning size.
     """
-    found = estimate(scenario, extent=extent)
     limit, warn = memory_limits()
     if found.peak_memory > limit:
         raise ParameterError(

@@ -28,7 +28,7 @@ def test_a_crawling_force_loads_each_deck_as_a_simple_beam():
     time = np.arange(0.0, 36.0 / speed + step / 2, step)
     loads = MovingLoads.constant_forces(time, speed, [0.0], [FORCE])
     response = solve_chain_passage(decks, loads, step, scheme="consistent")
-    histories = response.histories()
+    histories = response.named_histories()
     where = speed * time
     for k, offset in enumerate((0.0, 18.0), start=1):
         a = where - offset

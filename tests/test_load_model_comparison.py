@@ -68,15 +68,18 @@ def test_the_scenarios_own_loads_are_made_once_for_both_bridge_models(monkeypatc
     built = []
     original = analysis._moving_loads
 
-    def counted(scenario, train_run, load_model, step):
+    def counted(deck, train_run, load_model):
         built.append(load_model)
-        return original(scenario, train_run, load_model, step)
+        return original(deck, train_run, load_model)
 
     monkeypatch.setattr(analysis, "_moving_loads", counted)
     scenario = load_scenario("paper-n5")
     run = run_scenario(scenario, compare_load_models=True, comparison_bridge_model="modal")
     assert sorted(built) == ["condensed", "wheels"]
-    fresh = original(scenario, run.train_run, "condensed", run.passage.response.time_step)
+    options, gravity = scenario.passage, scenario.conditions.gravity
+    deck = analysis._deck(scenario.bridge, options, gravity, run.train_run.time_step)
+    assert deck.step == run.passage.response.time_step
+    fresh = original(deck, run.train_run, "condensed")
     for name in ("time", "position", "eccentricity", "height", "loads"):
         np.testing.assert_array_equal(getattr(run.passage.moving_loads, name), getattr(fresh, name))
 

@@ -25,6 +25,7 @@ from .damping import bridge_rayleigh
 from .imported import FORCE_KEYS, key_unit, reaction_unit
 from .modes import beam_modes
 from .passage import BridgeResponse, solve_passage
+from .response import one_or_many
 from .sections import SECTION_FORCES, Readings
 
 __all__ = ["CHAIN_SECTIONS", "ChainResponse", "solve_chain_passage"]
@@ -35,7 +36,8 @@ CHAIN_SECTIONS = {"quarter span": 0.25, "midspan": 0.5, "start": 0.0}
 
 @dataclass(frozen=True)
 class ChainResponse:
-    """The FE passage over a chain of decks: each deck's response on the common time grid.
+    """The FE passage over a chain of decks: each deck's response on the common time grid (a
+    :class:`~.response.DeckResponse`).
 
     Parameters
     ----------
@@ -53,10 +55,12 @@ class ChainResponse:
 
     @property
     def time(self) -> np.ndarray:
+        """(n_t,) [s]."""
         return self.responses[0].time
 
     @property
     def time_step(self) -> float:
+        """[s]."""
         return self.responses[0].time_step
 
     def _deck_at(self, x: float) -> int:
@@ -66,14 +70,43 @@ class ChainResponse:
         k = int(np.searchsorted(self.offsets, x, side="left")) - 1
         return min(max(k, 0), len(self.responses) - 1)
 
+    def _on_deck(
+        self, x: float | list[float] | np.ndarray, reading: str, component: str
+    ) -> np.ndarray:
+        """A beam reading (``"displacement_at"`` or ``"acceleration_at"``) at track
+        position(s) x, each on its own deck, (n_t, n_x)."""
+        columns = []
+        for at in np.atleast_1d(np.asarray(x, dtype=float)):
+            k = self._deck_at(float(at))
+            local = float(at) - float(self.offsets[k])
+            columns.append(getattr(self.responses[k], reading)([local], component)[:, 0])
+        return np.column_stack(columns)
+
     def displacement(self, x: float) -> np.ndarray:
         """(n_t,) the vertical deflection at track position x [m], the train's part."""
-        k = self._deck_at(float(x))
-        response = self.responses[k]
-        local = float(x) - float(self.offsets[k])
-        return response.read(Readings.displacements(response.model, [local], "uz"))[:, 0]
+        return self.displacement_at(float(x))
 
-    def histories(self) -> dict[str, tuple[np.ndarray, str]]:
+    def displacement_at(
+        self, x: float | list[float] | np.ndarray, component: str = "uz"
+    ) -> np.ndarray:
+        """The axis' displacement ``component`` at track position(s) x, each on its own deck:
+        (n_t,) for one x, (n_t, n_x) for several [m], the train's part."""
+        return one_or_many(x, self._on_deck(x, "displacement_at", component))
+
+    def acceleration_at(
+        self, x: float | list[float] | np.ndarray, component: str = "uz"
+    ) -> np.ndarray:
+        """The axis' acceleration ``component`` at track position(s) x [m/s^2]."""
+        return one_or_many(x, self._on_deck(x, "acceleration_at", component))
+
+    def quantity_histories(
+        self, quantities: Any, *, acceleration_cutoff: float
+    ) -> dict[str, np.ndarray]:
+        """None of the reported quantities: they are of one deck; a chain's results are its
+        decks', by name (:meth:`named_histories`)."""
+        return {}
+
+    def named_histories(self) -> dict[str, tuple[np.ndarray, str]]:
         """Every deck's section forces and bearings' reactions, named as the modal chain's
         (:func:`railbridge.bridge.imported_passage.file_histories`), with their units."""
         out: dict[str, tuple[np.ndarray, str]] = {}
@@ -94,25 +127,12 @@ class ChainResponse:
     def along(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(stations (n_s,) [m], vertical displacement (n_t, n_s) [m], vertical acceleration
         (n_t, n_s) [m/s^2]) at every deck's nodes, along the track (a joint's two ends both)."""
-        stations, displacements, accelerations = [], [], []
-        for offset, response in zip(self.offsets[:-1], self.responses, strict=True):
-            model = response.model
-            x = model.node_positions
-            values = response.read(
-                Readings.join(
-                    [
-                        Readings.displacements(model, x, "uz"),
-                        Readings.accelerations(model, x),
-                    ]
-                )
-            )
-            stations.append(x + offset)
-            displacements.append(values[:, : x.size])
-            accelerations.append(values[:, x.size :])
+        parts = [response.along() for response in self.responses]
+        offsets = self.offsets[:-1]
         return (
-            np.concatenate(stations),
-            np.concatenate(displacements, axis=1),
-            np.concatenate(accelerations, axis=1),
+            np.concatenate([x + at for at, (x, _, _) in zip(offsets, parts, strict=True)]),
+            np.concatenate([displacement for _, displacement, _ in parts], axis=1),
+            np.concatenate([acceleration for _, _, acceleration in parts], axis=1),
         )
 
 

@@ -13,9 +13,10 @@ from typing import Any
 
 import numpy as np
 
-from ..arguments import suggest
+from ..arguments import choice, suggest
 from ..errors import ParameterError
 from .imported import FORCE_KEYS, ImportedModes, carried, key_unit, reaction_unit
+from .response import one_or_many
 
 __all__ = [
     "ImportedResponse",
@@ -146,7 +147,8 @@ def beam_modes_file(
 
 @dataclass(frozen=True)
 class ImportedResponse:
-    """The passage on imported modes: the modal coordinates and what they give.
+    """The passage on imported modes: the modal coordinates and what they give (a
+    :class:`~.response.DeckResponse`; every displacement the train's part).
 
     Parameters
     ----------
@@ -155,6 +157,13 @@ class ImportedResponse:
         [s].
     coordinates, accelerations : numpy.ndarray
         (n_t, n_modes) q and q''.
+    positions : numpy.ndarray or None
+        (n_t, n_loads) the loads' track positions [m], for the static correction.
+    forces, generalised : dict of str to numpy.ndarray or None
+        Each kind of load (:func:`_modal_loads`) and its generalised forces, for the static
+        correction; None: no correction (the mode displacement alone).
+    metadata : dict
+        How it was solved.
     """
 
     modes: ImportedModes
@@ -215,6 +224,41 @@ class ImportedResponse:
         shape = "vertical" if component == "uz" else "lateral"
         return self.accelerations @ self.modes.shape(shape, np.array([x]), y)[0]
 
+    def displacement_at(
+        self, x: float | list[float] | np.ndarray, component: str = "uz"
+    ) -> np.ndarray:
+        """:meth:`displacement` on the file's line (y = 0) at x [m]: (n_t,) for one x,
+        (n_t, n_x) for several [m]."""
+        choice("component", component, LINE_COMPONENTS)
+        values = [self.displacement(float(at), 0.0, component) for at in np.atleast_1d(x)]
+        return one_or_many(x, np.column_stack(values))
+
+    def acceleration_at(
+        self, x: float | list[float] | np.ndarray, component: str = "uz"
+    ) -> np.ndarray:
+        """:meth:`acceleration` on the file's line (y = 0) at x [m/s^2]."""
+        choice("component", component, LINE_COMPONENTS)
+        values = [self.acceleration(float(at), 0.0, component) for at in np.atleast_1d(x)]
+        return one_or_many(x, np.column_stack(values))
+
+    def along(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(the file's stations on the deck (n_s,) [m], the vertical displacement (n_t, n_s)
+        [m] and acceleration (n_t, n_s) [m/s^2] there, on its line)."""
+        modes = self.modes
+        stations = modes.stations[(modes.stations >= 0.0) & (modes.stations <= modes.span_length)]
+        shapes = modes.shape("vertical", stations)
+        return stations, self.coordinates @ shapes.T, self.accelerations @ shapes.T
+
+    def quantity_histories(
+        self, quantities: Any, *, acceleration_cutoff: float
+    ) -> dict[str, np.ndarray]:
+        """The reported quantities the file carries (:func:`imported_histories`)."""
+        return imported_histories(self, quantities, acceleration_cutoff=acceleration_cutoff)
+
+    def named_histories(self) -> dict[str, tuple[np.ndarray, str]]:
+        """Every section force and reaction the file names (:func:`file_histories`)."""
+        return file_histories(self)
+
     def section_force(self, section: str, force: str) -> np.ndarray:
         """A named section's force (``"My_N_m"``, ...) by mode displacement, with the static
         correction where the file has its influence line [N, N m]."""
@@ -238,6 +282,9 @@ class ImportedResponse:
             )
         return self._corrected(name, self.modes.reactions[name])
 
+
+LINE_COMPONENTS = ("uz", "uy")
+"""The displacements a modes file gives on its line: vertical and lateral."""
 
 COUPLES = {"vertical": ("pitch", -1.0), "lateral": ("yaw", 1.0)}
 """The moment that is a couple of each kind of force, and the sign of its static response on

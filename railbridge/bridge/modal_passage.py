@@ -58,7 +58,8 @@ from ..simulation import (
 from .beam import BeamModel
 from .damping import RayleighDamping
 from .modes import MODAL_CUTOFF_FREQUENCY, MODAL_INTEGRATORS, BeamModes, beam_modes_below
-from .passage import check_load_grid, solver_metadata
+from .passage import RESPONSE_OUTPUTS, check_load_grid, solver_metadata
+from .response import BeamReadout
 from .sections import Readings
 
 __all__ = [
@@ -148,8 +149,9 @@ def modal_basis(
 
 
 @dataclass(frozen=True)
-class ModalResponse:
-    """The deck's response on its modes: modal coordinates, and the readings of any result.
+class ModalResponse(BeamReadout):
+    """The deck's response on its modes: modal coordinates, and the readings of any result (a
+    :class:`~.response.BeamResponse`).
 
     Parameters
     ----------
@@ -212,6 +214,26 @@ class ModalResponse:
         if self.static_correction:
             values += self.element_loads.products(stiffness @ self.basis.residual_flexibility)
         return readings.load_terms(self.element_loads, out=values)
+
+    def history(self, node: int, name: str, quantity: str = "displacement") -> np.ndarray:
+        """History of DOF ``name`` at 1-based ``node`` [m, rad (per s, per s^2)], as
+        :meth:`railbridge.bridge.passage.BridgeResponse.history`: the displacement with the
+        self weight's and the static correction, the rates of the kept modes.
+
+        ``quantity`` is ``"displacement"``, ``"velocity"`` or ``"acceleration"``.
+        """
+        choice("quantity", quantity, RESPONSE_OUTPUTS)
+        dof = self.model.dof(node, name)
+        shape = self.basis.modes.shapes[dof]
+        if quantity == "velocity":
+            return self.velocities @ shape
+        if quantity == "acceleration":
+            return self.accelerations @ shape
+        values = self._self_weight[dof] + self.coordinates @ shape
+        if self.static_correction:
+            row = self.basis.residual_flexibility[dof : dof + 1]
+            values = values + self.element_loads.products(row)[:, 0]
+        return values
 
     def _field(self, kind: str) -> np.ndarray:
         shapes = self.basis.modes.shapes

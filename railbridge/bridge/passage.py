@@ -9,7 +9,8 @@ the exact Newmark step of the linear system). A pre-step function sets the objec
 ``forceVector`` to self weight plus the loads of the step. The bearings' reactions follow from
 the equations of motion at the held DOFs (:meth:`railbridge.bridge.sections.Readings.reactions`).
 
-The result, :class:`BridgeResponse`, holds named numpy arrays only.
+The result, :class:`BridgeResponse`, holds named numpy arrays only; it answers the common API of
+the responses (:class:`railbridge.bridge.response.BeamResponse`).
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ from ..simulation import (
 from .beam import BeamModel
 from .damping import RayleighDamping
 from .exudyn_model import build_free_bridge
+from .response import BeamReadout
 from .sections import Readings, read
 
 __all__ = [
@@ -63,8 +65,8 @@ RESPONSE_OUTPUTS = ("displacement", "velocity", "acceleration")
 
 
 @dataclass(frozen=True)
-class BridgeResponse:
-    """Time histories of the deck during a passage.
+class BridgeResponse(BeamReadout):
+    """Time histories of the deck during a passage (a :class:`~.response.BeamResponse`).
 
     Parameters
     ----------
