@@ -299,6 +299,35 @@ def run_time_step(
     )
 
 
+@dataclass(frozen=True)
+class _Grid:
+    """A run's time grid and what its wheels meet on it.
+
+    Parameters
+    ----------
+    step : float
+        The (fine) step [s].
+    steps : int
+        The number of fine steps [-].
+    times, positions : numpy.ndarray
+        (steps + 1,) the fine steps' times [s] and the vehicle centre's track positions [m].
+    offsets : dict of (str, str) to numpy.ndarray
+        Each wheel's prescribed lateral (``"y"``) and vertical (``"z"``) displacement [m].
+    depths : dict of str to numpy.ndarray
+        Each wheel's notch depth [m].
+    visited : numpy.ndarray or None
+        The steps a variable-step run visits; None: every step.
+    """
+
+    step: float
+    steps: int
+    times: np.ndarray
+    positions: np.ndarray
+    offsets: dict[tuple[str, str], np.ndarray]
+    depths: dict[str, np.ndarray]
+    visited: np.ndarray | None
+
+
 def _offsets_on_grid(
     vehicle: VehicleType,
     irregularities: Any,
@@ -308,17 +337,9 @@ def _offsets_on_grid(
     start: float,
     end: float,
     car_number: int,
-) -> tuple[
-    float,
-    int,
-    np.ndarray,
-    np.ndarray,
-    dict[tuple[str, str], np.ndarray],
-    dict[str, np.ndarray],
-    np.ndarray | None,
-]:
-    """The run's (fine) step, number of steps, times, positions, prescribed wheel offsets, the
-    wheels' notch depths, and the steps a variable-step run visits (None: every step)."""
+) -> _Grid:
+    """The run's (fine) grid from ``start - run_in`` to ``end`` [m], the prescribed wheel
+    offsets and notch depths on it, and the steps a variable-step run visits."""
     highest = highest_frequency(vehicle, options)
     step = run_time_step(vehicle, irregularities, speed=speed, options=options)
     distance = end - start + options.run_in
@@ -345,7 +366,7 @@ def _offsets_on_grid(
                 multiple=multiple,
                 after=math.ceil(NOTCH_WINDOW_AFTER * pulse / step - 1e-9),
             )
-    return step, steps, times, positions, offsets, depths, grid
+    return _Grid(step, steps, times, positions, offsets, depths, grid)
 
 
 NOTCH_WINDOW_BEFORE = 2
@@ -444,17 +465,15 @@ def _set_initial_state(
     system: VehicleSystem,
     irregularities: Any,
     options: RunOptions,
-    offsets: dict[tuple[str, str], np.ndarray],
+    grid: _Grid,
     inputs: list[tuple[int, str, np.ndarray]],
     *,
-    step: float,
     speed: float,
-    position: float,
 ) -> None:
     """Wheel nodes on the profile (positions and velocities, no start-up kick), each input's
     parameter at its first value, bodies in the linear steady state on the undulations
     (``initial_state = "steady"``) or at rest."""
-    vehicle = system.vehicle
+    vehicle, offsets, step, position = system.vehicle, grid.offsets, grid.step, grid.positions[0]
     for wheel in vehicle.wheels():
         if wheel.name not in system.wheel_nodes:  # prescribed wheels: no nodes
             continue
@@ -592,6 +611,196 @@ def _notch_spring_offsets(
     return inputs
 
 
+@dataclass
+class _Inputs:
+    """What moves the wheels of a run in Exudyn, and what reads their forces.
+
+    Parameters
+    ----------
+    functions : list
+        Exudyn's symbolic functions of the undulations (kept alive while it solves).
+    parameters : list of (int, str, numpy.ndarray)
+        (item, parameter, its value at every fine step) set before each step.
+    constraint_sensors : dict of (str, str) to int
+        With constrained wheels: the force sensor of each wheel's constraint.
+    spring_sensors : dict of str to tuple of int
+        With prescribed wheels: the force sensors of the springs at each wheel.
+    """
+
+    functions: list[Any]
+    parameters: list[tuple[int, str, np.ndarray]]
+    constraint_sensors: dict[tuple[str, str], int] = field(default_factory=dict)
+    spring_sensors: dict[str, tuple[int, ...]] = field(default_factory=dict)
+
+
+def _wheel_model(
+    vehicle: VehicleType, irregularities: Any, options: RunOptions
+) -> tuple[bool, str]:
+    """Whether the undulations enter as Exudyn's symbolic functions, and the wheels' model
+    (``"prescribed"`` or ``"constrained"``).
+
+    The undulations go into symbolic functions, the notches into an offset parameter, but not
+    in the preloaded reading (Exudyn's static settling would evaluate the functions at a
+    pseudo-time 0 ... 1 s), nor with random tracks or measured profiles, which are tables: then
+    everything goes into the constraints' offset parameter."""
+    preloaded = options.gravity_stiffness
+    symbolic = options.rail_input == "symbolic" and not preloaded and not irregularities.tabulated
+    wheels = "prescribed" if symbolic and _can_prescribe(vehicle, options) else "constrained"
+    return symbolic, wheels
+
+
+def _prescribed_inputs(
+    mbs: Any, system: VehicleSystem, terms: dict[tuple[str, str], list[HarmonicTerm]], grid: _Grid
+) -> _Inputs:
+    """Prescribed wheels: the undulations in the springs' own force law, the notches in their
+    offsets; the springs' forces read."""
+    objects = system.suspension_objects
+    functions = [
+        symbolic_spring_input(mbs, objects[spring], ([], terms[(name, "y")], terms[(name, "z")]))
+        for name, springs in system.wheel_springs.items()
+        for spring in springs
+    ]
+    offsets = _notch_spring_offsets(
+        system.vehicle, system, grid.depths, grid.visited, step=grid.step, steps=grid.steps
+    )
+    sensors = {
+        name: tuple(add_object_sensor(mbs, objects[spring], "force") for spring in springs)
+        for name, springs in system.wheel_springs.items()
+    }
+    return _Inputs(functions, offsets, spring_sensors=sensors)
+
+
+def _constrained_inputs(
+    mbs: Any,
+    system: VehicleSystem,
+    terms: dict[tuple[str, str], list[HarmonicTerm]],
+    grid: _Grid,
+    symbolic: bool,
+) -> _Inputs:
+    """Constrained wheels: the constraints' offsets (the notches alone when the undulations are
+    symbolic functions, the whole profile otherwise); the constraints' forces read."""
+    parameters = (
+        {
+            key: -grid.depths[key[0]] if key[1] == "z" else 0.0 * values
+            for key, values in grid.offsets.items()
+        }
+        if symbolic
+        else grid.offsets
+    )
+    constraints = system.wheel_constraints
+    functions = [
+        symbolic_offset(mbs, constraints[key], rail) for key, rail in terms.items() if rail
+    ]
+    inputs = [(constraints[key], "offset", values) for key, values in parameters.items()]
+    sensors = {key: add_object_sensor(mbs, constraints[key], "force") for key in grid.offsets}
+    return _Inputs(functions, inputs, constraint_sensors=sensors)
+
+
+def _solve_run(
+    mbs: Any, system: VehicleSystem, grid: _Grid, inputs: _Inputs, preloaded: bool, what: str
+) -> None:
+    """Step the run (Newmark, the fine step or the visited ones)."""
+    # the linear reading: small motions about the unloaded reference, one Jacobian for the whole
+    # run (no Newton iterations: +40 % steps/s; forces agree with modified Newton to 1e-8
+    # relative on the paper's n = 5 case)
+    # Exudyn's dense solver: for a car's few coordinates its LU is cheaper than the sparse one's
+    # (the paper's train: 0.089 s against 0.101 s, the contact forces equal to 1e-6 N)
+    settings = newmark_settings(
+        grid.step,
+        grid.steps,
+        newton_tolerances=NEWTON_TOLERANCES if preloaded else None,
+        sparse=False,
+    )
+    solve_newmark(
+        mbs,
+        settings,
+        time_step=grid.step,
+        number_of_steps=grid.steps,
+        inputs=inputs.parameters,
+        what=what,
+        after_assemble=(lambda: settle(mbs, system)) if preloaded else None,
+        grid=grid.visited,
+    )
+
+
+def _read_run(
+    mbs: Any,
+    system: VehicleSystem,
+    grid: _Grid,
+    inputs: _Inputs,
+    body_sensors: dict[tuple[str, str], int],
+    *,
+    gravity: float,
+    preloaded: bool,
+    what: str,
+) -> tuple[np.ndarray, ...]:
+    """The solved run's wheel forces (static loads included), static loads and body motions,
+    on every fine step: (vertical, lateral, static loads, dofs, displacement, acceleration)."""
+    vehicle, step, steps, visited = system.vehicle, grid.step, grid.steps, grid.visited
+
+    def stored(sensor: int) -> np.ndarray:
+        return read_sensor(
+            mbs, sensor, time_step=step, number_of_steps=steps, what=what, grid=visited
+        )[1]
+
+    vertical, lateral = _wheel_forces(
+        vehicle, inputs.constraint_sensors, inputs.spring_sensors, stored
+    )
+    vertical, static_reference = _with_static_loads(
+        vehicle, vertical, gravity=gravity, preloaded=preloaded
+    )
+    dofs, displacement, acceleration = _body_motions(vehicle, body_sensors, stored, preloaded)
+    if visited is not None:
+        parts = (vertical, lateral, displacement, acceleration)
+        every = on_fine_grid(visited, np.hstack(parts), steps)
+        vertical, lateral, displacement, acceleration = np.hsplit(
+            every, np.cumsum([p.shape[1] for p in parts])[:-1]
+        )
+    return vertical, lateral, static_reference, dofs, displacement, acceleration
+
+
+def _simulate(
+    vehicle: VehicleType,
+    irregularities: Any,
+    grid: _Grid,
+    options: RunOptions,
+    *,
+    speed: float,
+    gravity: float,
+) -> tuple[str, tuple[np.ndarray, ...]]:
+    """Build the vehicle and its wheels' inputs in a fresh Exudyn system, step it, read it:
+    (the wheels' model, :func:`_read_run`'s histories)."""
+    exudyn_system = new_system()
+    mbs = exudyn_system.mbs
+    preloaded = options.gravity_stiffness
+    symbolic, wheels = _wheel_model(vehicle, irregularities, options)
+    weight = gravity if preloaded else 0.0
+    system = build_vehicle(mbs, vehicle, gravity=weight, gravity_stiffness=preloaded, wheels=wheels)
+    terms = {}
+    if symbolic:
+        position, sampling = grid.positions[0], options.sampling
+        terms = _harmonic_terms(
+            vehicle, irregularities, position=position, speed=speed, sampling=sampling
+        )
+    if wheels == "prescribed":
+        inputs = _prescribed_inputs(mbs, system, terms, grid)
+    else:
+        inputs = _constrained_inputs(mbs, system, terms, grid, symbolic)
+    body_sensors = {
+        (body.name, output): add_node_sensor(mbs, system.body_nodes[body.name], output)
+        for body in vehicle.bodies()
+        for output in ("displacement", "acceleration")
+    }
+    _set_initial_state(mbs, system, irregularities, options, grid, inputs.parameters, speed=speed)
+    what = f"rigid-deck run of {vehicle.name!r}"
+    _solve_run(mbs, system, grid, inputs, preloaded, what)
+    inputs.functions.clear()  # Exudyn held on to them while it solved
+    read = _read_run(
+        mbs, system, grid, inputs, body_sensors, gravity=gravity, preloaded=preloaded, what=what
+    )
+    return wheels, read
+
+
 def run_on_rigid_deck(
     vehicle: VehicleType,
     irregularities: Any,
@@ -613,10 +822,9 @@ def run_on_rigid_deck(
         Rail undulations and wheel notches (:mod:`railbridge.track.irregularities`).
     speed : float
         Constant speed [m/s].
-    start : float
-        Track position of the vehicle's centre when the recorded part begins [m].
-    end : float
-        Track position of the vehicle's centre when the run ends [m].
+    start, end : float
+        Track positions of the vehicle's centre when the recorded part begins and when the run
+        ends [m], ``end > start``.
     gravity : float
         Gravitational acceleration [m/s^2].
     options : RunOptions, optional
@@ -628,147 +836,79 @@ def run_on_rigid_deck(
     Returns
     -------
     VehicleRun
+
+    Raises
+    ------
+    ParameterError
+        A bad argument, or a notch naming a wheel the vehicle does not have.
+    SimulationError
+        If Exudyn's solver fails.
+    """
+    options, speed, start, end, gravity = _checked_run(
+        options, speed, start, end, gravity, car_number
+    )
+    check_notch_wheels(vehicle, irregularities)
+    grid = _offsets_on_grid(
+        vehicle, irregularities, options, speed=speed, start=start, end=end, car_number=car_number
+    )
+    wheels, histories = _simulate(
+        vehicle, irregularities, grid, options, speed=speed, gravity=gravity
+    )
+    recorded = grid.positions >= start - 1e-9 * max(1.0, abs(start))  # the run-in left out
+    return _vehicle_run(
+        vehicle, grid, histories, recorded, wheels, speed, gravity, options, car_number
+    )
+
+
+def _checked_run(
+    options: RunOptions | None,
+    speed: float,
+    start: float,
+    end: float,
+    gravity: float,
+    car_number: int,
+) -> tuple[RunOptions, float, float, float, float]:
+    """:func:`run_on_rigid_deck`'s arguments checked: (options, speed, start, end, gravity).
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, its value and unit.
     """
     options = RunOptions() if options is None else options
     if not isinstance(options, RunOptions):
         raise ParameterError(f"options must be a RunOptions, got {type(options).__name__}")
     speed = number("speed", speed, "m/s", "positive")
-    start = number("start", start, "m")
-    end = number("end", end, "m")
+    start, end = number("start", start, "m"), number("end", end, "m")
     if not end > start:
         raise ParameterError(f"end must be > start = {start} [m], got {end}")
     gravity = number("gravity", gravity, "m/s^2", "non_negative")
     integer("car_number", car_number, minimum=1)
-    check_notch_wheels(vehicle, irregularities)
-    step, steps, times, positions, offsets, depths, grid = _offsets_on_grid(
-        vehicle, irregularities, options, speed=speed, start=start, end=end, car_number=car_number
-    )
+    return options, speed, start, end, gravity
 
-    exudyn_system = new_system()
-    mbs = exudyn_system.mbs
-    preloaded = options.gravity_stiffness
-    # the undulations in Exudyn's symbolic functions, the notches in an offset parameter (not in
-    # the preloaded reading: Exudyn's static settling would evaluate the functions at a
-    # pseudo-time 0 ... 1 s; not with random tracks or measured profiles, which are tables:
-    # then everything goes into the constraints' offset parameter)
-    symbolic = options.rail_input == "symbolic" and not preloaded and not irregularities.tabulated
-    wheels = "prescribed" if symbolic and _can_prescribe(vehicle, options) else "constrained"
-    system = build_vehicle(
-        mbs,
-        vehicle,
-        gravity=gravity if preloaded else 0.0,
-        gravity_stiffness=preloaded,
-        wheels=wheels,
-    )
-    terms = (
-        _harmonic_terms(
-            vehicle, irregularities, position=positions[0], speed=speed, sampling=options.sampling
-        )
-        if symbolic
-        else {}
-    )
-    constraint_sensors: dict[tuple[str, str], int] = {}
-    spring_sensors: dict[str, tuple[int, ...]] = {}
-    if wheels == "prescribed":
-        objects = system.suspension_objects
-        functions = [
-            symbolic_spring_input(
-                mbs, objects[spring], ([], terms[(name, "y")], terms[(name, "z")])
-            )
-            for name, springs in system.wheel_springs.items()
-            for spring in springs
-        ]
-        inputs = _notch_spring_offsets(vehicle, system, depths, grid, step=step, steps=steps)
-        spring_sensors = {
-            name: tuple(add_object_sensor(mbs, objects[spring], "force") for spring in springs)
-            for name, springs in system.wheel_springs.items()
-        }
-    else:
-        parameters = (
-            {
-                key: -depths[key[0]] if key[1] == "z" else 0.0 * values
-                for key, values in offsets.items()
-            }
-            if symbolic
-            else offsets
-        )
-        functions = [
-            symbolic_offset(mbs, system.wheel_constraints[key], rail)
-            for key, rail in terms.items()
-            if rail
-        ]
-        inputs = [
-            (system.wheel_constraints[key], "offset", values) for key, values in parameters.items()
-        ]
-        constraint_sensors = {
-            key: add_object_sensor(mbs, system.wheel_constraints[key], "force") for key in offsets
-        }
-    body_sensors = {
-        (body.name, output): add_node_sensor(mbs, system.body_nodes[body.name], output)
-        for body in vehicle.bodies()
-        for output in ("displacement", "acceleration")
-    }
-    _set_initial_state(
-        mbs,
-        system,
-        irregularities,
-        options,
-        offsets,
-        inputs,
-        step=step,
-        speed=speed,
-        position=positions[0],
-    )
 
-    # the linear reading: small motions about the unloaded reference, one Jacobian for the whole
-    # run (no Newton iterations: +40 % steps/s; forces agree with modified Newton to 1e-8
-    # relative on the paper's n = 5 case)
-    # Exudyn's dense solver: for a car's few coordinates its LU is cheaper than the sparse one's
-    # (the paper's train: 0.089 s against 0.101 s, the contact forces equal to 1e-6 N)
-    what = f"rigid-deck run of {vehicle.name!r}"
-    solve_newmark(
-        mbs,
-        newmark_settings(
-            step,
-            steps,
-            newton_tolerances=NEWTON_TOLERANCES if preloaded else None,
-            sparse=False,
-        ),
-        time_step=step,
-        number_of_steps=steps,
-        inputs=inputs,
-        what=what,
-        after_assemble=(lambda: settle(mbs, system)) if preloaded else None,
-        grid=grid,
-    )
-    del functions  # Exudyn held on to them while it solved
-
-    def stored(sensor: int) -> np.ndarray:
-        return read_sensor(
-            mbs, sensor, time_step=step, number_of_steps=steps, what=what, grid=grid
-        )[1]
-
-    vertical, lateral = _wheel_forces(vehicle, constraint_sensors, spring_sensors, stored)
-    vertical, static_reference = _with_static_loads(
-        vehicle, vertical, gravity=gravity, preloaded=preloaded
-    )
-    dofs, displacement, acceleration = _body_motions(vehicle, body_sensors, stored, preloaded)
-    if grid is not None:
-        parts = (vertical, lateral, displacement, acceleration)
-        every = on_fine_grid(grid, np.hstack(parts), steps)
-        vertical, lateral, displacement, acceleration = np.hsplit(
-            every, np.cumsum([p.shape[1] for p in parts])[:-1]
-        )
-    keep = positions >= start - 1e-9 * max(1.0, abs(start))
+def _vehicle_run(
+    vehicle: VehicleType,
+    grid: _Grid,
+    histories: tuple[np.ndarray, ...],
+    keep: np.ndarray,
+    wheels: str,
+    speed: float,
+    gravity: float,
+    options: RunOptions,
+    car_number: int,
+) -> VehicleRun:
+    """The run's histories (:func:`_read_run`'s) on its recorded steps ``keep``."""
+    vertical, lateral, static_reference, dofs, displacement, acceleration = histories
     return VehicleRun(
         vehicle=vehicle,
         speed=speed,
         gravity=gravity,
         options=options,
         car_number=car_number,
-        time_step=step,
-        time=times[keep] - times[keep][0],
-        position=positions[keep],
+        time_step=grid.step,
+        time=grid.times[keep] - grid.times[keep][0],
+        position=grid.positions[keep],
         wheel_names=tuple(w.name for w in vehicle.wheels()),
         vertical_force=vertical[keep],
         lateral_force=lateral[keep],
@@ -776,10 +916,15 @@ def run_on_rigid_deck(
         displacement=displacement[keep],
         acceleration=acceleration[keep],
         static_vertical_force=static_reference,
-        metadata={
-            "steps": steps if grid is None else len(grid) - 1,
-            "stepping": "fixed" if grid is None else "variable",
-            "wheels": wheels,
-            "exudyn": exu.__version__,
-        },
+        metadata=_run_metadata(grid, wheels),
     )
+
+
+def _run_metadata(grid: _Grid, wheels: str) -> dict[str, Any]:
+    """A run's provenance: its steps, stepping, wheels' model, Exudyn's version."""
+    return {
+        "steps": grid.steps if grid.visited is None else len(grid.visited) - 1,
+        "stepping": "fixed" if grid.visited is None else "variable",
+        "wheels": wheels,
+        "exudyn": exu.__version__,
+    }
