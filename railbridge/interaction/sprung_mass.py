@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
+from typing import Any
 
 import exudyn as exu
 import numpy as np
@@ -163,11 +164,44 @@ def sprung_mass_crossing(
         the vehicle, whichever is shorter, and at least 200 steps over the span.
     gravity : float
         [m/s^2].
+
+    Returns
+    -------
+    SprungMassCrossing
+
+    Warns
+    -----
+    RailbridgeWarning
+        Where the contact force would be tensile (contact is assumed never lost).
     """
     speed = number("speed", speed, "m/s", "positive")
     modes = integer("modes", modes, minimum=1)
     gravity = number("gravity", gravity, "m/s^2", "non_negative")
     omega = beam.angular_frequencies(modes)
+    time_step, steps = _crossing_steps(beam, vehicle, speed, omega, time_step)
+    weight = vehicle.mass * gravity
+    system = new_system()  # kept alive while it solves
+    mbs = system.mbs
+    contact, sensors = _build_sprung_mass(mbs, beam, vehicle, omega, weight)
+    read = _solve_sprung_mass(mbs, beam, modes, contact, sensors, speed, time_step, steps)
+    return _crossing(beam, read, weight, speed, np.arange(steps + 1) * time_step)
+
+
+def _crossing_steps(
+    beam: SimpleSpan,
+    vehicle: MovingOscillator,
+    speed: float,
+    omega: np.ndarray,
+    time_step: float | None,
+) -> tuple[float, int]:
+    """The crossing's step [s] (made a whole fraction of the crossing's duration) and number
+    of steps (see :func:`sprung_mass_crossing`'s ``time_step``).
+
+    Raises
+    ------
+    ParameterError
+        A bad step, or one giving more than 1e7 steps over the span.
+    """
     crossing = beam.span_length / speed
     if time_step is None:
         highest = max(float(omega[-1]), 2.0 * math.pi * vehicle.frequency)
@@ -177,14 +211,19 @@ def sprung_mass_crossing(
     time_step = crossing / steps
     if steps > 10_000_000:
         raise ParameterError(f"time_step gives {steps} steps over the span; at most 1e7 [-]")
-    modal_mass = beam.modal_mass
-    masses = np.full(modes, modal_mass)
+    return time_step, steps
+
+
+def _build_sprung_mass(
+    mbs: Any, beam: SimpleSpan, vehicle: MovingOscillator, omega: np.ndarray, weight: float
+) -> tuple[int, dict[str, int]]:
+    """The beam on its modes, the mass on its spring and dashpot over a massless wheel, the
+    wheel held on the beam by a constraint whose row the pre-step function moves: (the
+    constraint, the sensors)."""
+    modes = omega.size
+    masses = np.full(modes, beam.modal_mass)
     stiffness = masses * omega**2
     damping = 2.0 * beam.damping_ratio * omega * masses
-    weight = vehicle.mass * gravity
-
-    system = new_system()
-    mbs = system.mbs
     deck = add_modal_deck(mbs, masses, stiffness, damping)
     body = add_node(mbs, 1)
     mbs.AddObject(
@@ -225,7 +264,23 @@ def sprung_mass_crossing(
         "body rate": add_node_sensor(mbs, body, "velocity"),
         "suspension": add_object_sensor(mbs, suspension, "force"),
     }
-    shapes = beam.shapes
+    return contact, sensors
+
+
+def _solve_sprung_mass(
+    mbs: Any,
+    beam: SimpleSpan,
+    modes: int,
+    contact: int,
+    sensors: dict[str, int],
+    speed: float,
+    time_step: float,
+    steps: int,
+) -> dict[str, np.ndarray]:
+    """Assemble and step the crossing at ``speed`` [m/s], ``steps`` of ``time_step`` [s], each
+    step's pre-step function moving the contact's row (the shapes of the beam's first
+    ``modes`` modes under the wheel) with the wheel; the sensors' histories."""
+    shapes, crossing = beam.shapes, beam.span_length / speed
 
     def pre_step(main_system: object, t: float) -> bool:
         row = shapes(speed * min(t, crossing), modes)[np.newaxis, :]
@@ -233,7 +288,7 @@ def sprung_mass_crossing(
         return True
 
     mbs.Assemble()
-    read = solve_coupled(
+    return solve_coupled(
         mbs,
         pre_step,
         sensors,
@@ -243,7 +298,14 @@ def sprung_mass_crossing(
         sparse=False,
         what="coupled sprung-mass crossing",
     )
-    time = np.arange(steps + 1) * time_step
+
+
+def _crossing(
+    beam: SimpleSpan, read: dict[str, np.ndarray], weight: float, speed: float, time: np.ndarray
+) -> SprungMassCrossing:
+    """The crossing's histories from its sensors at ``time`` [s], the moving force of the
+    vehicle's ``weight`` [N] beside them; a warning where the contact force would be tensile."""
+    modes = read["deck"].shape[1]
     position = speed * time
     middle = beam.shapes(beam.span_length / 2.0, modes)
     q = np.array(read["deck"])
@@ -258,27 +320,26 @@ def sprung_mass_crossing(
             f"from t = {time[first]:.4g} s, x = {position[first]:.3g} m, "
             f"{tensile.size} of {time.size} steps; contact is assumed never lost",
             RailbridgeWarning,
-            stacklevel=2,
+            stacklevel=3,
         )
+    moving_force = moving_force_deflection(
+        beam.span_length / 2.0,
+        time,
+        -weight,
+        speed,
+        beam.span_length,
+        beam.bending_stiffness,
+        beam.mass_per_length,
+        beam.damping_ratio,
+        modes,
+    )
     return SprungMassCrossing(
         time=time,
         position=position,
         midspan_deflection=q @ middle,
         vehicle_acceleration=np.array(read["body"][:, 0]),
         contact_force=contact_force,
-        moving_force_midspan_deflection=np.ravel(
-            moving_force_deflection(
-                beam.span_length / 2.0,
-                time,
-                -weight,
-                speed,
-                beam.span_length,
-                beam.bending_stiffness,
-                beam.mass_per_length,
-                beam.damping_ratio,
-                modes,
-            )
-        ),
+        moving_force_midspan_deflection=np.ravel(moving_force),
         modal_coordinates=q,
         modal_velocities=np.array(read["deck rate"]),
         vehicle_displacement=np.array(read["body position"][:, 0]),
