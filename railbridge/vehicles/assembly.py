@@ -209,12 +209,44 @@ def build_vehicle(
         raise ParameterError(f"gravity must be >= 0 [m/s^2], got {gravity}")
     choice("wheels", wheels, WHEEL_MODELS)
     vehicle.check()
-    origin_vector = np.asarray(origin, dtype=float)
+    at = np.asarray(origin, dtype=float)
+    bodies = _add_bodies(mbs, vehicle, at, gravity, prefix)
+    held = _add_wheels(mbs, vehicle, at, prefix, prescribed=wheels == "prescribed")
+    suspension_objects, wheel_springs = _add_suspensions(mbs, vehicle, at, prefix, bodies, held)
+    return VehicleSystem(
+        vehicle=vehicle,
+        origin=tuple(float(v) for v in at),  # type: ignore[arg-type]
+        gravity=float(gravity),
+        gravity_stiffness=gravity_stiffness,
+        body_nodes=bodies.nodes,
+        body_objects=bodies.objects,
+        wheel_nodes=held.nodes,
+        wheel_constraints=held.constraints,
+        suspension_objects=suspension_objects,
+        gravity_loads=bodies.loads,
+        wheel_springs=wheel_springs,
+    )
 
-    body_nodes, body_objects, loads = {}, {}, []
-    positions = {}
+
+@dataclass(frozen=True)
+class _Bodies:
+    """A vehicle's bodies in an Exudyn system: node, object and global position of each, by
+    name, and the loads carrying their weights."""
+
+    nodes: dict[str, Any]
+    objects: dict[str, Any]
+    positions: dict[str, np.ndarray]
+    loads: tuple[Any, ...]
+
+
+def _add_bodies(
+    mbs: Any, vehicle: VehicleType, origin: np.ndarray, gravity: float, prefix: str
+) -> _Bodies:
+    """Each body a rigid body (``NodeRigidBodyRxyz``) under gravity along -z, its held DOFs
+    tied to ground by coordinate constraints."""
+    nodes, objects, positions, loads = {}, {}, {}, []
     for body in vehicle.bodies():
-        position = origin_vector + np.asarray(body.position)
+        position = origin + np.asarray(body.position)
         positions[body.name] = position
         created = mbs.CreateRigidBody(
             name=prefix + body.name,
@@ -224,8 +256,8 @@ def build_vehicle(
             gravity=[0.0, 0.0, -gravity],
             returnDict=True,
         )
-        body_nodes[body.name] = created["nodeNumber"]
-        body_objects[body.name] = created["bodyNumber"]
+        nodes[body.name] = created["nodeNumber"]
+        objects[body.name] = created["bodyNumber"]
         if "loadNumber" in created:
             loads.append(created["loadNumber"])
         for i, dof in enumerate(BODY_DOFS):
@@ -233,37 +265,70 @@ def build_vehicle(
                 mbs.CreateCoordinateConstraint(
                     itemNumbers=[None, created["nodeNumber"]], coordinates=[None, i]
                 )
+    return _Bodies(nodes, objects, positions, tuple(loads))
 
-    wheel_nodes, wheel_constraints = {}, {}
-    prescribed = wheels == "prescribed"
+
+@dataclass(frozen=True)
+class _Wheels:
+    """A vehicle's wheels in an Exudyn system: each constrained wheel's node and constraints
+    (keyed (wheel, direction)), every wheel's global position, by name; the ground of the
+    prescribed wheels' springs (None with constrained wheels)."""
+
+    nodes: dict[str, Any]
+    constraints: dict[tuple[str, str], Any]
+    positions: dict[str, np.ndarray]
+    ground: Any
+
+
+def _add_wheels(
+    mbs: Any, vehicle: VehicleType, origin: np.ndarray, prefix: str, *, prescribed: bool
+) -> _Wheels:
+    """Constrained wheels: each a point node held by three coordinate constraints. Prescribed
+    wheels: no node, a ground for the springs' wheel ends."""
+    nodes, constraints, positions = {}, {}, {}
     ground = mbs.CreateGround(referencePosition=[0.0, 0.0, 0.0]) if prescribed else None
     for wheel in vehicle.wheels():
-        position = origin_vector + np.asarray(wheel.position)
+        position = origin + np.asarray(wheel.position)
         positions[wheel.name] = position
         if prescribed:
             continue
         node = mbs.AddNode(NodePoint(name=prefix + wheel.name, referenceCoordinates=list(position)))
-        wheel_nodes[wheel.name] = node
+        nodes[wheel.name] = node
         for i, direction in enumerate(WHEEL_DIRECTIONS):
-            wheel_constraints[(wheel.name, direction)] = mbs.CreateCoordinateConstraint(
+            constraints[(wheel.name, direction)] = mbs.CreateCoordinateConstraint(
                 itemNumbers=[None, node], coordinates=[None, i]
             )
+    return _Wheels(nodes, constraints, positions, ground)
 
-    suspension_objects = {}
+
+def _add_suspensions(
+    mbs: Any,
+    vehicle: VehicleType,
+    origin: np.ndarray,
+    prefix: str,
+    bodies: _Bodies,
+    wheels: _Wheels,
+) -> tuple[dict[str, Any], dict[str, tuple[str, ...]]]:
+    """Each suspension a ``CartesianSpringDamper`` between its two ends (a body, a wheel node,
+    or with prescribed wheels the ground at the wheel's reference position). Returns (the
+    spring-dampers by name, the springs at each prescribed wheel)."""
+    body_objects, ground = bodies.objects, wheels.ground
+    positions = {**bodies.positions, **wheels.positions}
+    objects = {}
     wheel_springs: dict[str, list[str]] = {}
     for spring in vehicle.suspensions():
-        point = origin_vector + np.asarray(spring.position)
+        point = origin + np.asarray(spring.position)
 
         def item(name: str, point: np.ndarray = point) -> tuple[Any, list[float]]:
             if name in body_objects:
                 return body_objects[name], list(point - positions[name])
-            if prescribed:  # the wheel's reference position on the ground
+            if ground is not None:  # the wheel's reference position on the ground
                 return ground, list(positions[name])
-            return wheel_nodes[name], [0.0, 0.0, 0.0]
+            return wheels.nodes[name], [0.0, 0.0, 0.0]
 
         upper, upper_local = item(spring.upper)
         lower, lower_local = item(spring.lower)
-        created = mbs.CreateCartesianSpringDamper(
+        objects[spring.name] = mbs.CreateCartesianSpringDamper(
             name=prefix + spring.name,
             itemNumbers=[upper, lower],
             localPosition0=upper_local,
@@ -271,22 +336,9 @@ def build_vehicle(
             stiffness=list(spring.stiffness),
             damping=list(spring.damping),
         )
-        suspension_objects[spring.name] = created
-        if prescribed and spring.lower not in body_objects:
+        if ground is not None and spring.lower not in body_objects:
             wheel_springs.setdefault(spring.lower, []).append(spring.name)
-    return VehicleSystem(
-        vehicle=vehicle,
-        origin=tuple(float(v) for v in origin_vector),  # type: ignore[arg-type]
-        gravity=float(gravity),
-        gravity_stiffness=gravity_stiffness,
-        body_nodes=body_nodes,
-        body_objects=body_objects,
-        wheel_nodes=wheel_nodes,
-        wheel_constraints=wheel_constraints,
-        suspension_objects=suspension_objects,
-        gravity_loads=tuple(loads),
-        wheel_springs={name: tuple(springs) for name, springs in wheel_springs.items()},
-    )
+    return objects, {name: tuple(springs) for name, springs in wheel_springs.items()}
 
 
 def settle(mbs: Any, system: VehicleSystem) -> None:
