@@ -452,6 +452,89 @@ def solve_modal_passage(
     ModalResponse
         At every step; its ``read`` gives any result, its ``displacement`` the full field.
     """
+    time_step, gravity, times = _checked_modal(model, moving, time_step, gravity, scheme)
+    choice("integrator", integrator, MODAL_INTEGRATORS)
+    basis = modal_basis(
+        model, float(cutoff_frequency), None if families is None else tuple(families)
+    )
+    started = wall_clock.perf_counter()
+    element_loads = (
+        moving if isinstance(moving, ElementLoads) else ElementLoads.of(model, moving, scheme)
+    )
+    q, q_t, q_tt = _modal_coordinates(basis, element_loads, damping, time_step, integrator)
+    response = ModalResponse(
+        times, q, q_t, q_tt, basis, element_loads, damping, gravity, static_correction, time_step
+    )
+    wall_time = wall_clock.perf_counter() - started
+    metadata = _modal_metadata(response, wall_time, float(cutoff_frequency), scheme, integrator)
+    return dataclasses.replace(response, metadata=metadata)
+
+
+def _modal_metadata(
+    response: ModalResponse, wall_time: float, cutoff: float, scheme: LoadScheme, integrator: str
+) -> dict[str, Any]:
+    """A modal passage's provenance (:func:`railbridge.bridge.passage.solver_metadata`'s, the
+    modes kept, the cutoff, the static correction, the integrator)."""
+    metadata = solver_metadata(
+        number_of_steps=response.time.size - 1,
+        damping=_rayleigh(response.damping),
+        gravity=response.gravity,
+        wall_time=wall_time,
+        linear_solver="dense",
+        bridge_model="modal",
+        number_of_modes=int(response.basis.omega.size),
+        cutoff_frequency_hz=cutoff,
+        static_correction=response.static_correction,
+        scheme=scheme,
+    )
+    if integrator == "recurrence":
+        metadata["integrator"] = RECURRENCE
+    return metadata
+
+
+def _rayleigh(damping: RayleighDamping | tuple[float, float] | None) -> tuple[float, float]:
+    """(alpha [1/s], beta [s]); (0, 0) undamped."""
+    return damping if damping is not None else (0.0, 0.0)
+
+
+def _modal_coordinates(
+    basis: ModalBasis,
+    element_loads: ElementLoads,
+    damping: RayleighDamping | tuple[float, float] | None,
+    time_step: float,
+    integrator: str,
+) -> list[np.ndarray]:
+    """q, q', q'' of the kept modes under the loads' modal forces, by Newmark's recurrence or
+    Exudyn's Newmark (``integrator``), the modal damping alpha + beta omega^2."""
+    omega = basis.omega
+    alpha, beta = _rayleigh(damping)
+    modal_loads = element_loads.products(basis.modes.shapes.T)
+    step = newmark_recurrence if integrator == "recurrence" else exudyn_newmark
+    return step(modal_loads, omega, alpha + beta * omega**2, time_step)
+
+
+RECURRENCE = (
+    "Newmark average acceleration, its exact recurrence per mode (a recursive filter, LAPACK "
+    "dtbtrs)"
+)
+"""The integrator of the modal passage's recurrence, in the metadata's words."""
+
+
+def _checked_modal(
+    model: BeamModel,
+    moving: MovingLoads | ElementLoads,
+    time_step: float,
+    gravity: float,
+    scheme: LoadScheme,
+) -> tuple[float, float, np.ndarray]:
+    """:func:`solve_modal_passage`'s arguments checked: (the step [s], g [m/s^2], the loads'
+    times [s]).
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, its value and unit; element loads of another beam or scheme.
+    """
     if not isinstance(model, BeamModel):
         raise ParameterError(f"model must be a BeamModel, got {type(model).__name__}")
     time_step = number("time_step", time_step, "s", "positive")
@@ -461,50 +544,6 @@ def solve_modal_passage(
             raise ParameterError(
                 "moving: element loads of another beam or load scheme than the passage's"
             )
-        times = np.arange(moving.number_of_times) * time_step
-    else:
-        check_load_grid(moving, time_step)
-        times = moving.time.copy()
-    choice("integrator", integrator, MODAL_INTEGRATORS)
-    basis = modal_basis(
-        model, float(cutoff_frequency), None if families is None else tuple(families)
-    )
-    omega = basis.omega
-    alpha, beta = damping if damping is not None else (0.0, 0.0)
-    started = wall_clock.perf_counter()
-    element_loads = (
-        moving if isinstance(moving, ElementLoads) else ElementLoads.of(model, moving, scheme)
-    )
-    modal_loads = element_loads.products(basis.modes.shapes.T)
-    step = newmark_recurrence if integrator == "recurrence" else exudyn_newmark
-    q, q_t, q_tt = step(modal_loads, omega, alpha + beta * omega**2, time_step)
-    response = ModalResponse(
-        time=times,
-        coordinates=q,
-        velocities=q_t,
-        accelerations=q_tt,
-        basis=basis,
-        element_loads=element_loads,
-        damping=damping,
-        gravity=gravity,
-        static_correction=static_correction,
-        time_step=time_step,
-    )
-    metadata = solver_metadata(
-        number_of_steps=times.size - 1,
-        damping=(alpha, beta),
-        gravity=gravity,
-        wall_time=wall_clock.perf_counter() - started,
-        linear_solver="dense",
-        bridge_model="modal",
-        number_of_modes=int(omega.size),
-        cutoff_frequency_hz=float(cutoff_frequency),
-        static_correction=static_correction,
-        scheme=scheme,
-    )
-    if integrator == "recurrence":
-        metadata["integrator"] = (
-            "Newmark average acceleration, its exact recurrence per mode (a recursive filter, "
-            "LAPACK dtbtrs)"
-        )
-    return dataclasses.replace(response, metadata=metadata)
+        return time_step, gravity, np.arange(moving.number_of_times) * time_step
+    check_load_grid(moving, time_step)
+    return time_step, gravity, moving.time.copy()

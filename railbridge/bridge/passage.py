@@ -293,7 +293,6 @@ def _integrate(
     base: np.ndarray,
     time_step: float,
     number_of_steps: int,
-    *,
     damping: RayleighDamping | tuple[float, float] | None,
     output_every: int,
     start_from_self_weight: bool,
@@ -301,22 +300,16 @@ def _integrate(
     """The Exudyn solve of the free DOFs: the output steps, the full displacement history (zero
     at the held DOFs) and its rates (derived, or stored when not every step is). The system
     and its stored sensor data are freed on return."""
-    free = model.free_dofs
-    first_row = source.row(0)
     exudyn_system = new_system()
     mbs = exudyn_system.mbs
-    bridge = build_free_bridge(mbs, model, damping, force_vector=(base + first_row)[free])
-    if start_from_self_weight:  # at rest in the static deflection of the first step's loads
-        initial = model.static_solution(base + first_row)[free]
-        mbs.SetNodeParameter(bridge.node_number, "initialCoordinates", initial.tolist())
     # with every step stored, the displacements alone: the velocities and accelerations follow
     # from Newmark's relations (simulation.newmark_rates), what Exudyn stores to round-off, and
     # Exudyn then keeps one (steps x DOFs) table instead of three
     derived = output_every == 1
-    stored_outputs = RESPONSE_OUTPUTS[:1] if derived else RESPONSE_OUTPUTS
-    sensors = {
-        output: add_node_sensor(mbs, bridge.node_number, output) for output in stored_outputs
-    }
+    outputs = RESPONSE_OUTPUTS[:1] if derived else RESPONSE_OUTPUTS
+    bridge, sensors = _free_bridge(
+        mbs, model, source, base, damping, outputs, start_from_self_weight
+    )
     what = "Exudyn dynamic solve of the bridge"
     # Exudyn runs from 0 (its start time may not be negative); times are shifted afterwards
     solve_newmark(
@@ -324,7 +317,7 @@ def _integrate(
         newmark_settings(time_step, number_of_steps, output_every=output_every),
         time_step=time_step,
         number_of_steps=number_of_steps,
-        inputs=[(bridge.object_number, "forceVector", _FreeRows(source, base, free))],
+        inputs=[(bridge.object_number, "forceVector", _FreeRows(source, base, model.free_dofs))],
         what=what,
     )
     stored = {}
@@ -340,32 +333,65 @@ def _integrate(
     # free Exudyn's copy of the sensors before the full fields
     del mbs
     exudyn_system.container.Reset()
-    histories = {}
-    for output in stored_outputs:
+    histories = _on_every_dof(model, stored)
+    if not derived:
+        return step_numbers, histories[0], (histories[1], histories[2])
+    return step_numbers, histories[0], _derived_rates(model, source, base, histories[0], time_step)
+
+
+def _free_bridge(
+    mbs: Any,
+    model: BeamModel,
+    source: _DenseLoads | _ElementLoads,
+    base: np.ndarray,
+    damping: RayleighDamping | tuple[float, float] | None,
+    outputs: tuple[str, ...],
+    start_from_self_weight: bool,
+) -> tuple[Any, dict[str, int]]:
+    """The deck on its free DOFs under the first step's loads (at rest in their static
+    deflection when ``start_from_self_weight``), a sensor for each of ``outputs``."""
+    free = model.free_dofs
+    first_row = source.row(0)
+    bridge = build_free_bridge(mbs, model, damping, force_vector=(base + first_row)[free])
+    if start_from_self_weight:  # at rest in the static deflection of the first step's loads
+        initial = model.static_solution(base + first_row)[free]
+        mbs.SetNodeParameter(bridge.node_number, "initialCoordinates", initial.tolist())
+    sensors = {output: add_node_sensor(mbs, bridge.node_number, output) for output in outputs}
+    return bridge, sensors
+
+
+def _on_every_dof(model: BeamModel, stored: dict[str, np.ndarray]) -> list[np.ndarray]:
+    """Each stored (n_out, free DOFs) history as a read-only (n_out, n_dofs) one, zero at the
+    held DOFs, in the order stored; each stored table freed once copied."""
+    free = model.free_dofs
+    histories = []
+    for output in list(stored):
         values = stored.pop(output)
         full = np.zeros((values.shape[0], model.number_of_dofs))
         full[:, free] = values
         del values
         full.setflags(write=False)
-        histories[output] = full
-    if not derived:
-        return (
-            step_numbers,
-            histories["displacement"],
-            (
-                histories["velocity"],
-                histories["acceleration"],
-            ),
-        )
-    # Exudyn's initial accelerations: M a_0 = f_0 - K u_0 (at rest, v_0 = 0); zero at the held
-    # DOFs, as their displacements
+        histories.append(full)
+    return histories
+
+
+def _derived_rates(
+    model: BeamModel,
+    source: _DenseLoads | _ElementLoads,
+    base: np.ndarray,
+    displacement: np.ndarray,
+    time_step: float,
+) -> NewmarkRates:
+    """The velocities and accelerations of every stored step from Newmark's relations, from
+    rest and Exudyn's initial accelerations M a_0 = f_0 - K u_0 (zero at the held DOFs, as
+    their displacements)."""
+    free = model.free_dofs
     mass = model.mass_matrix[free][:, free]
     stiffness = model.stiffness_matrix[free][:, free]
     initial = np.zeros(model.number_of_dofs)
-    force = (base + first_row)[free] - stiffness @ histories["displacement"][0, free]
+    force = (base + source.row(0))[free] - stiffness @ displacement[0, free]
     initial[free] = scipy.sparse.linalg.spsolve(mass.tocsc(), force)
-    rates = NewmarkRates(time_step, np.zeros(model.number_of_dofs), initial)
-    return step_numbers, histories["displacement"], rates
+    return NewmarkRates(time_step, np.zeros(model.number_of_dofs), initial)
 
 
 def solve_passage(
@@ -388,14 +414,13 @@ def solve_passage(
     model : BeamModel
         The assembled beam.
     loads : numpy.ndarray or MovingLoads
-        Either the nodal loads, (n_t, n_dofs) [N, N m], row i at ``start_time + i time_step``
-        (see :func:`railbridge.loads.moving_loads.nodal_loads`), or the moving loads
-        themselves, whose ``time`` must be a uniform grid of step ``time_step`` (it then gives
-        the start time and ``start_time`` is ignored). n_t - 1 steps are made.
+        The nodal loads, (n_t, n_dofs) [N, N m], row i at ``start_time + i time_step``
+        (:func:`railbridge.loads.moving_loads.nodal_loads`); or the moving loads, on a uniform
+        time grid of step ``time_step``, which gives the start time. n_t - 1 steps are made.
     time_step : float
         Integration step [s].
     scheme : {"consistent", "node"}
-        Load transfer scheme when ``loads`` is a MovingLoads.
+        Load transfer scheme of moving loads.
     damping : RayleighDamping or (alpha, beta), optional
         Rayleigh coefficients (alpha [1/s], beta [s]), C = alpha M + beta K; None: undamped.
     gravity : float
@@ -406,20 +431,57 @@ def solve_passage(
         Start at rest in the static deflection under the self weight plus the first row of
         loads (zero when the loads enter from off the span); otherwise at rest undeformed.
     start_time : float
-        Time of the first load row [s] (dense ``loads`` only).
+        Time of the first row of nodal loads [s].
     integrator : {"newmark"}
         Newmark average acceleration (beta 1/4, gamma 1/2).
 
     Returns
     -------
     BridgeResponse
-        Displacements, velocities, accelerations of all coordinates and the bearing reactions
-        at the output times.
+        Every DOF's displacement (and rates) and the bearings' reactions at the output times.
 
     Raises
     ------
     SimulationError
         If Exudyn's solver fails or returns non-finite values.
+    """
+    time_step, start_time = _checked_passage(
+        model, time_step, scheme, integrator, output_every, start_time
+    )
+    source, number_of_times, start_time = _load_source(model, loads, time_step, scheme, start_time)
+    base = model.self_weight_vector(gravity) if gravity > 0 else np.zeros(model.number_of_dofs)
+    steps, started = number_of_times - 1, wall_clock.perf_counter()
+    solved = _integrate(
+        model, source, base, time_step, steps, damping, output_every, start_from_self_weight
+    )
+    metadata = solver_metadata(
+        number_of_steps=steps,
+        damping=damping,
+        gravity=gravity,
+        wall_time=wall_clock.perf_counter() - started,
+        linear_solver="EigenSparse",
+        output_every=int(output_every),
+        scheme=scheme if isinstance(loads, MovingLoads) else "nodal load history",
+        start_from_self_weight=bool(start_from_self_weight),
+    )
+    steps_at = (start_time, time_step)
+    return _bridge_response(model, source, solved, steps_at, damping, gravity, metadata)
+
+
+def _checked_passage(
+    model: BeamModel,
+    time_step: float,
+    scheme: str,
+    integrator: str,
+    output_every: int,
+    start_time: float,
+) -> tuple[float, float]:
+    """:func:`solve_passage`'s arguments checked: (the time step, the start time) [s].
+
+    Raises
+    ------
+    ParameterError
+        Naming the argument, its value and unit.
     """
     if not isinstance(model, BeamModel):
         raise ParameterError(f"model must be a BeamModel, got {type(model).__name__}")
@@ -427,23 +489,24 @@ def solve_passage(
     choice("scheme", scheme, LOAD_SCHEMES)
     choice("integrator", integrator, _INTEGRATORS)
     integer("output_every", output_every, minimum=1)
-    start_time = number("start_time", start_time, "s")
-    source, number_of_times, start_time = _load_source(model, loads, time_step, scheme, start_time)
-    number_of_steps = number_of_times - 1
+    return time_step, number("start_time", start_time, "s")
 
-    base = model.self_weight_vector(gravity) if gravity > 0 else np.zeros(model.number_of_dofs)
-    started = wall_clock.perf_counter()
-    step_numbers, displacement, rates = _integrate(
-        model,
-        source,
-        base,
-        time_step,
-        number_of_steps,
-        damping=damping,
-        output_every=output_every,
-        start_from_self_weight=start_from_self_weight,
-    )
-    wall_time = wall_clock.perf_counter() - started
+
+def _bridge_response(
+    model: BeamModel,
+    source: _DenseLoads | _ElementLoads,
+    solved: tuple[np.ndarray, np.ndarray, NewmarkRates | tuple[np.ndarray, np.ndarray]],
+    steps_at: tuple[float, float],
+    damping: RayleighDamping | tuple[float, float] | None,
+    gravity: float,
+    metadata: dict[str, Any],
+) -> BridgeResponse:
+    """The passage :func:`_integrate` ``solved`` (its output steps, displacements and rates),
+    on steps of ``steps_at`` = (the start time, the step) [s], with its loads at the output
+    steps and its bearings' reactions (the equations of motion at the held DOFs, less a nodal
+    load history's loads there)."""
+    step_numbers, displacement, rates = solved
+    start_time, time_step = steps_at
     element_loads = (
         source.loads.at_steps(step_numbers) if isinstance(source, _ElementLoads) else None
     )
@@ -456,16 +519,6 @@ def solve_passage(
         reactions[name].setflags(write=False)
     times = start_time + time_step * step_numbers
     times.setflags(write=False)
-    metadata = solver_metadata(
-        number_of_steps=number_of_steps,
-        damping=damping,
-        gravity=gravity,
-        wall_time=wall_time,
-        linear_solver="EigenSparse",
-        output_every=int(output_every),
-        scheme=scheme if isinstance(loads, MovingLoads) else "nodal load history",
-        start_from_self_weight=bool(start_from_self_weight),
-    )
     return BridgeResponse(
         time=times,
         displacement=displacement,
