@@ -36,7 +36,10 @@ Lateral (nosing) force
     top of the rail (where NBR 7187 puts it): in the condensed model the rail lies the centre of
     gravity's height below the loads' point (``load_height - z_cg``), which is the roll moment
     z_cg F_y the paper's condensation at the centre of gravity gives; in the wheel model the rail
-    is at ``load_height`` itself.
+    is at ``load_height`` itself. The code's force acts either way; which way is unfavourable for
+    the torsion depends on its lever: with the default top-of-rail height and ``load_height = 0``
+    the rail lies below the beam axis and -1 (to the right) adds its torque to that of the cars'
+    eccentric weight (track on the left).
 
 Sections
     Torsion at quarter span, moments and displacement at mid-span, bearing reactions (the forces
@@ -321,64 +324,92 @@ def _solve_many(model: BeamModel, forces: np.ndarray) -> np.ndarray:
     return displacement
 
 
+@dataclass(frozen=True, slots=True)
+class _StaticLoads:
+    """The train's static loads of a scan (:func:`railbridge.loads.load_models.static_loads`'s
+    arguments), the position step [m] and the load scheme."""
+
+    vertical_factor: float
+    lateral_force: float
+    gravity: float
+    load_model: str
+    load_height: float
+    lateral_load_height: float
+    position_step: float
+    scheme: LoadScheme
+
+
 def _scan(
     bridge: Bridge,
     train: Train,
+    loads: _StaticLoads,
     *,
-    vertical_factor: float,
-    lateral_force: float,
-    gravity: float,
     include_self_weight: bool,
-    load_model: str,
-    load_height: float,
-    lateral_load_height: float,
-    position_step: float,
-    scheme: LoadScheme,
     settings: dict[str, Any],
 ) -> QuasiStaticResult:
+    """The Table 4 quantities with the train at every position of the grid (see the module
+    docstring), with or without the self weight, and their extremes."""
     span = bridge.geometry.span_length
-    points = load_points(train.vehicle, load_model, "gravity")
+    points = load_points(train.vehicle, loads.load_model, "gravity")
     positions = _position_grid(
-        span, points.front, points.rear, float(train.car_offsets[-1]), position_step
+        span, points.front, points.rear, float(train.car_offsets[-1]), loads.position_step
     )
     moving = static_loads(
         train,
         positions,
-        vertical_factor=vertical_factor,
-        lateral_force=lateral_force,
-        gravity=gravity,
-        load_model=load_model,
+        vertical_factor=loads.vertical_factor,
+        lateral_force=loads.lateral_force,
+        gravity=loads.gravity,
+        load_model=loads.load_model,
         track_eccentricity=bridge.geometry.track_eccentricity,
-        load_height=load_height,
-        lateral_load_height=lateral_load_height,
+        load_height=loads.load_height,
+        lateral_load_height=loads.lateral_load_height,
     )
-    if isinstance(bridge, ImportedBridge):
-        # the quantities the modes file carries, from its influence lines where it has them
-        # (exact), else by its modes; the deck's own weight is not in the modes: zero
-        train_values = imported_histories(
-            static_imported_response(bridge.deck, moving), TABLE4, acceleration_cutoff=math.inf
-        )
-        weight_values = dict.fromkeys(train_values, 0.0)
-    else:
-        model = beam_model(bridge)
-        train_force = nodal_loads(model, moving, scheme)
-        train_displacement = _solve_many(model, train_force)
-        train_values = _quantities(
-            model, train_displacement, gravity=0.0, moving=moving, scheme=scheme
-        )
-        weight_force = model.self_weight_vector(gravity)[np.newaxis, :]
-        weight_displacement = _solve_many(model, weight_force)
-        weight_values = {
-            name: float(values[0])
-            for name, values in _quantities(
-                model, weight_displacement, gravity=gravity, moving=None, scheme=scheme
-            ).items()
-        }
+    train_values, weight_values = _static_values(bridge, moving, loads.gravity, loads.scheme)
     histories = {
         name: values + (weight_values[name] if include_self_weight else 0.0)
         for name, values in train_values.items()
     }
     centres = positions[:, None] - np.asarray(train.car_offsets, dtype=float)[None, :]
+    return QuasiStaticResult(
+        first_car_positions=positions,
+        car_centres=centres,
+        histories=histories,
+        units=dict(QUANTITY_UNITS),
+        self_weight=weight_values,
+        extremes=_extremes(histories, positions, centres, span),
+        span_length=span,
+        includes_self_weight=include_self_weight,
+        settings=settings,
+    )
+
+
+def _static_values(
+    bridge: Bridge | ImportedBridge, moving: MovingLoads, gravity: float, scheme: LoadScheme
+) -> tuple[dict[str, np.ndarray], dict[str, float]]:
+    """The Table 4 quantities under the static loads at every position, and the self weight's
+    share of each: on a modes file, those it carries, from its influence lines where it has
+    them (exact), else by its modes, the self weight zero (not in the modes); on our beam, one
+    factorisation, a solve per position."""
+    if isinstance(bridge, ImportedBridge):
+        train_values = imported_histories(
+            static_imported_response(bridge.deck, moving), TABLE4, acceleration_cutoff=math.inf
+        )
+        return train_values, dict.fromkeys(train_values, 0.0)
+    model = beam_model(bridge)
+    train_force = nodal_loads(model, moving, scheme)
+    train_displacement = _solve_many(model, train_force)
+    train_values = _quantities(model, train_displacement, gravity=0.0, moving=moving, scheme=scheme)
+    weight_force = model.self_weight_vector(gravity)[np.newaxis, :]
+    weight_displacement = _solve_many(model, weight_force)
+    weight = _quantities(model, weight_displacement, gravity=gravity, moving=None, scheme=scheme)
+    return train_values, {name: float(values[0]) for name, values in weight.items()}
+
+
+def _extremes(
+    histories: dict[str, np.ndarray], positions: np.ndarray, centres: np.ndarray, span: float
+) -> dict[str, QuasiStaticExtreme]:
+    """Each quantity's value of largest magnitude over the positions, where it occurs."""
     extremes = {}
     for name, values in histories.items():
         index = int(extreme_index(values))
@@ -389,17 +420,7 @@ def _scan(
             first_car_position=float(positions[index]),
             car_centres_on_span=_on_span(centres[index], span),
         )
-    return QuasiStaticResult(
-        first_car_positions=positions,
-        car_centres=centres,
-        histories=histories,
-        units=dict(QUANTITY_UNITS),
-        self_weight=weight_values,
-        extremes=extremes,
-        span_length=span,
-        includes_self_weight=include_self_weight,
-        settings=settings,
-    )
+    return extremes
 
 
 def quasi_static_analysis(
@@ -449,10 +470,8 @@ def quasi_static_analysis(
         How a load between two nodes reaches the beam (see
         :func:`railbridge.loads.moving_loads.nodal_loads`).
     lateral_direction : {1, -1}
-        Direction of the lateral force: +1 to the left (+y), -1 to the right. The code's force
-        acts either way; which way is unfavourable for the torsion depends on its lever: with
-        the default top-of-rail height and ``load_height = 0`` the rail lies below the beam axis
-        and -1 adds its torque to that of the cars' eccentric weight (track on the left).
+        Direction of the lateral force: +1 to the left (+y), -1 to the right (which one is
+        unfavourable: the module docstring).
 
     Returns
     -------
@@ -460,6 +479,54 @@ def quasi_static_analysis(
         Every quantity at every position, with the self weight, and their extremes.
     """
     _check_common(bridge, train, gravity, load_model, load_height, position_step, scheme)
+    factor, fraction = _checked_code_loads(impact_coefficient, lateral_fraction, lateral_direction)
+    if lateral_load_height is None:
+        height = _rail_height(train.vehicle, load_model, load_height)
+    else:
+        height = number("lateral_load_height", lateral_load_height, "m")
+    heaviest_axle = max(axle_loads(train, gravity).values())
+    lateral_force = lateral_direction * fraction * heaviest_axle
+    loads = _StaticLoads(
+        factor, lateral_force, gravity, load_model, load_height, height, position_step, scheme
+    )
+    settings = _quasi_static_settings(train, loads, fraction, lateral_direction, heaviest_axle)
+    return _scan(bridge, train, loads, include_self_weight=True, settings=settings)
+
+
+def _quasi_static_settings(
+    train: Train, loads: _StaticLoads, fraction: float, direction: int, heaviest_axle: float
+) -> dict[str, Any]:
+    """The quasi-static analysis' arguments and derived loads, as plain data."""
+    static = static_wheel_loads(train.vehicle, gravity=loads.gravity)
+    return {
+        "analysis": "quasi-static",
+        "impact_coefficient": loads.vertical_factor,
+        "lateral_fraction": fraction,
+        "lateral_direction": int(direction),
+        "gravity_m_s2": float(loads.gravity),
+        "load_model": loads.load_model,
+        "load_height_m": float(loads.load_height),
+        "lateral_load_height_m": float(loads.lateral_load_height),
+        "position_step": float(loads.position_step),
+        "scheme": loads.scheme,
+        "car_weight_N": float(np.sum([static[w.name] for w in train.vehicle.wheels()])),
+        "heaviest_axle_load_N": float(heaviest_axle),
+        "lateral_force_per_car_N": float(loads.lateral_force),
+        "torsion_side": TORSION.side,
+    }
+
+
+def _checked_code_loads(
+    impact_coefficient: float, lateral_fraction: float, lateral_direction: int
+) -> tuple[float, float]:
+    """:func:`quasi_static_analysis`'s code loads checked: (the impact coefficient, the lateral
+    fraction) [-].
+
+    Raises
+    ------
+    ParameterError
+        A coefficient below 1, a fraction outside [0, 1), a direction other than 1 or -1.
+    """
     factor = number("impact_coefficient", impact_coefficient, "-")
     if factor < 1:
         raise ParameterError(f"impact_coefficient must be >= 1 [-], got {impact_coefficient!r}")
@@ -467,47 +534,18 @@ def quasi_static_analysis(
     if isinstance(lateral_direction, bool):
         raise ParameterError(f"lateral_direction must be 1 or -1, got {lateral_direction!r}")
     choice("lateral_direction", lateral_direction, (1, -1))
-    vehicle = train.vehicle
+    return factor, fraction
+
+
+def _rail_height(vehicle: Any, load_model: str, load_height: float) -> float:
+    """The top of the rail above the beam axis [m]: the centre of gravity's height above the
+    wheels below the condensed loads' point, the wheel loads' point itself."""
+    if load_model != "condensed":
+        return load_height
     cg_height = float(vehicle.centre_of_gravity[2]) - float(
         np.mean([wheel.position[2] for wheel in vehicle.wheels()])
     )
-    if lateral_load_height is None:
-        height = load_height - cg_height if load_model == "condensed" else load_height
-    else:
-        height = number("lateral_load_height", lateral_load_height, "m")
-    static = static_wheel_loads(vehicle, gravity=gravity)
-    heaviest_axle = max(axle_loads(train, gravity).values())
-    lateral_force = lateral_direction * fraction * heaviest_axle
-    settings = {
-        "analysis": "quasi-static",
-        "impact_coefficient": factor,
-        "lateral_fraction": fraction,
-        "lateral_direction": int(lateral_direction),
-        "gravity_m_s2": float(gravity),
-        "load_model": load_model,
-        "load_height_m": float(load_height),
-        "lateral_load_height_m": float(height),
-        "position_step": float(position_step),
-        "scheme": scheme,
-        "car_weight_N": float(np.sum([static[w.name] for w in vehicle.wheels()])),
-        "heaviest_axle_load_N": float(heaviest_axle),
-        "lateral_force_per_car_N": float(lateral_force),
-        "torsion_side": TORSION.side,
-    }
-    return _scan(
-        bridge,
-        train,
-        vertical_factor=factor,
-        lateral_force=lateral_force,
-        gravity=gravity,
-        include_self_weight=True,
-        load_model=load_model,
-        load_height=load_height,
-        lateral_load_height=height,
-        position_step=position_step,
-        scheme=scheme,
-        settings=settings,
-    )
+    return load_height - cg_height
 
 
 def static_train_response(
@@ -547,20 +585,10 @@ def static_train_response(
         "scheme": scheme,
         "torsion_side": TORSION.side,
     }
-    return _scan(
-        bridge,
-        train,
-        vertical_factor=1.0,
-        lateral_force=0.0,
-        gravity=gravity,
-        include_self_weight=False,
-        load_model=load_model,
-        load_height=load_height,
-        lateral_load_height=load_height,
-        position_step=position_step,
-        scheme=scheme,
-        settings=settings,
+    loads = _StaticLoads(
+        1.0, 0.0, gravity, load_model, load_height, load_height, position_step, scheme
     )
+    return _scan(bridge, train, loads, include_self_weight=False, settings=settings)
 
 
 # --------------------------------------------------------------------------------------------
