@@ -534,23 +534,8 @@ def read(
         raise ParameterError("give either rates or velocity and acceleration, not both")
     stiffness, viscous, inertia, constant = readings.matrices(damping, gravity)
     values = _product(u, stiffness)
-    kinds = np.array(readings.kinds)
     if rates is not None:
-        # Rayleigh's C = alpha M + beta K: the force readings' damping and inertia terms are
-        # alpha v(u M^T) + a(u M^T) + beta v(u K^T), the rates of the readings' mass part (both
-        # from one pass) and of their stiffness part (already read: its velocities only)
-        alpha, beta = damping if damping is not None else (0.0, 0.0)
-        forces = readings._forces
-        damped = np.flatnonzero(forces) if beta else np.empty(0, dtype=int)
-        for start in range(0, damped.size, RATE_BLOCK):  # bounded temporaries
-            block = damped[start : start + RATE_BLOCK]
-            v, _ = rates.of_readings(values[:, block], stiffness[block], accelerations=False)
-            values[:, block] += beta * v
-        used = np.flatnonzero(np.any(inertia != 0.0, axis=1))
-        for start in range(0, used.size, RATE_BLOCK):
-            block = used[start : start + RATE_BLOCK]
-            v, a = rates.of_readings(_product(u, inertia[block]), inertia[block])
-            values[:, block] += a + np.where(forces[block], alpha, 0.0) * v
+        _add_rate_terms(values, u, readings, rates, damping)
         values += constant
         return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
     values += constant
@@ -559,9 +544,36 @@ def read(
     if acceleration is not None:
         a = _check_history("acceleration", acceleration, model, "m/s^2, rad/s^2")
         values += _product(a, inertia)
-    elif np.any(kinds == "acceleration"):
+    elif np.any(np.array(readings.kinds) == "acceleration"):
         raise ParameterError("acceleration readings need the acceleration history")
     return _add_load_terms(values, readings, element_loads, moving_loads, scheme)
+
+
+def _add_rate_terms(
+    values: np.ndarray,
+    u: np.ndarray,
+    readings: Readings,
+    rates: NewmarkRates,
+    damping: tuple[float, float] | None,
+) -> None:
+    """Add into ``values`` (the readings' stiffness part, u K^T) their damping and inertia
+    terms from the rates of a Newmark run's displacements ``u``, block by block."""
+    stiffness, inertia = readings.stiffness, readings.mass
+    # Rayleigh's C = alpha M + beta K: the force readings' damping and inertia terms are
+    # alpha v(u M^T) + a(u M^T) + beta v(u K^T), the rates of the readings' mass part (both
+    # from one pass) and of their stiffness part (already read: its velocities only)
+    alpha, beta = damping if damping is not None else (0.0, 0.0)
+    forces = readings._forces
+    damped = np.flatnonzero(forces) if beta else np.empty(0, dtype=int)
+    for start in range(0, damped.size, RATE_BLOCK):  # bounded temporaries
+        block = damped[start : start + RATE_BLOCK]
+        v, _ = rates.of_readings(values[:, block], stiffness[block], accelerations=False)
+        values[:, block] += beta * v
+    used = np.flatnonzero(np.any(inertia != 0.0, axis=1))
+    for start in range(0, used.size, RATE_BLOCK):
+        block = used[start : start + RATE_BLOCK]
+        v, a = rates.of_readings(_product(u, inertia[block]), inertia[block])
+        values[:, block] += a + np.where(forces[block], alpha, 0.0) * v
 
 
 def _add_load_terms(

@@ -2,7 +2,9 @@
 
 The cars run on the deck's motion under their wheels, the deck takes the cars' new loads, and
 the two are repeated until the deck's motion under the wheels stops changing (a fixed point,
-accelerated by Anderson mixing). Used by ``[passage] interaction = "coupled"``.
+accelerated by Anderson mixing). Used by ``[passage] interaction = "coupled"``. The fixed point
+is compared with the monolithic Exudyn solution
+(:func:`railbridge.interaction.crossing.coupled_crossing`) in the verification manual.
 """
 
 from __future__ import annotations
@@ -240,8 +242,7 @@ def coupled_train_run(
     their last value beyond the bridge's window).
     """
     train = uncoupled.train
-    vehicle = train.vehicle
-    linear = linear_vehicle(vehicle)
+    linear = linear_vehicle(train.vehicle)
     # each car from just before the deck moves under it, over the same length (the last car's
     # from then to the end): the cars' linear model runs them side by side
     moving = np.any(motion != 0.0, axis=1)
@@ -249,43 +250,42 @@ def coupled_train_run(
     length = motion.shape[0] - int(np.max(first))
     window = np.stack([motion[f : f + length, :, car] for car, f in enumerate(first)], axis=2)
     response = linear.time_response(time_step, window)
-    wheel_index = {name: k for k, name in enumerate(uncoupled.runs[0].wheel_names)}
     runs = []
     for car in range(1, train.number_of_cars + 1):
-        run = uncoupled.car_run(car)
         f = int(first[car - 1])
         at = uncoupled.car_position(car, head[f : f + length])
-        contact, q, acceleration = np.hsplit(
-            _on_positions(
-                np.hstack(
-                    [response[key][:, :, car - 1] for key in ("contact", "q", "acceleration")]
-                ),
-                at,
-                run,
-            ),
-            np.cumsum([len(linear.inputs), len(linear.dofs)]),
-        )
-        vertical, lateral = run.vertical_force.copy(), run.lateral_force.copy()
-        for j, (name, axis) in enumerate(linear.inputs):
-            target = vertical if axis == "z" else lateral
-            target[:, wheel_index[name]] += contact[:, j]
-        columns = [linear.dofs.index(dof) for dof in run.dofs]
-        runs.append(
-            dataclasses.replace(
-                run,
-                car_number=car,
-                vertical_force=vertical,
-                lateral_force=lateral,
-                displacement=run.displacement + q[:, columns],
-                acceleration=run.acceleration + acceleration[:, columns],
-                metadata={**run.metadata, "interaction": "coupled"},
-            )
-        )
+        parts = [response[key][:, :, car - 1] for key in ("contact", "q", "acceleration")]
+        runs.append(_car_on_deck(uncoupled.car_run(car), car, linear, np.hstack(parts), at))
     return TrainRun(
         train=train,
         speed=uncoupled.speed,
         runs=tuple(runs),
         car_runs=tuple(range(train.number_of_cars)),
+    )
+
+
+def _car_on_deck(run: Any, car: int, linear: Any, increments: np.ndarray, at: np.ndarray) -> Any:
+    """Car ``car``'s rigid-deck run plus its linear response to the deck's motion:
+    ``increments`` (n_t, inputs + DOFs + DOFs) the contact forces, displacements and
+    accelerations with its centre at ``at`` (n_t,) [m], read at the run's positions."""
+    contact, q, acceleration = np.hsplit(
+        _on_positions(increments, at, run),
+        np.cumsum([len(linear.inputs), len(linear.dofs)]),
+    )
+    wheel_index = {name: k for k, name in enumerate(run.wheel_names)}
+    vertical, lateral = run.vertical_force.copy(), run.lateral_force.copy()
+    for j, (name, axis) in enumerate(linear.inputs):
+        target = vertical if axis == "z" else lateral
+        target[:, wheel_index[name]] += contact[:, j]
+    columns = [linear.dofs.index(dof) for dof in run.dofs]
+    return dataclasses.replace(
+        run,
+        car_number=car,
+        vertical_force=vertical,
+        lateral_force=lateral,
+        displacement=run.displacement + q[:, columns],
+        acceleration=run.acceleration + acceleration[:, columns],
+        metadata={**run.metadata, "interaction": "coupled"},
     )
 
 
@@ -305,18 +305,16 @@ def couple_train(
     under the wheels (with Anderson's acceleration), from the uncoupled passage.
 
     Each iteration: the deck's motion under every wheel (:func:`deck_motion`) into the cars'
-    linear model (:func:`coupled_train_run`), their loads onto the bridge (``solve``, the same
-    bridge model, load model and step as the uncoupled passage), until the motion changes by
-    less than ``tolerance`` of its largest value. The fixed point is the coupled solution of the
-    two discretised models, the cars' wheels held on the deflected rails; it is compared with
-    the monolithic Exudyn solution (:func:`coupled_crossing`) in the tests.
+    linear model (:func:`coupled_train_run`), their loads onto the bridge (``solve``), until
+    the motion changes by less than ``tolerance`` of its largest value: the coupled solution
+    of the two discretised models, the wheels held on the deflected rails.
 
     Parameters
     ----------
     uncoupled : TrainRun
         The cars on the rigid deck, in the linear reading of gravity, covering every position
         where a wheel is on the deck.
-    response : BridgeResponse or ModalResponse
+    response : DeckResponse
         The bridge's response to their loads (the uncoupled passage).
     solve : callable
         A train run to the bridge's response to its loads, on the same steps.
@@ -324,18 +322,16 @@ def couple_train(
         (n_t,) the first car's centre at the response's steps [m].
     eccentricity, height : float
         The track's eccentricity and the rails' height above the beam axis [m].
-    tolerance : float
-        [-].
-    maximum_iterations : int
-        [-].
+    tolerance, maximum_iterations : float, int
+        The relative change that ends it [-], the bridge solves it may make [-].
     coarse_solve : callable, optional
         A cheaper solver of the same bridge on the same steps (the modal bridge beside the FE
-        one): the iteration first converges on it, then goes on with ``solve`` from its fixed
-        point until the tolerance is met on ``solve``'s bridge (the FE bridge's solves: 1-2
-        instead of 6 on the paper's case).
+        one): the iteration converges on it first, then goes on with ``solve``.
 
     Raises
     ------
+    ParameterError
+        Cars in the preloaded reading of gravity (the coupling superposes their linear model).
     SimulationError
         If the iteration has not converged after ``maximum_iterations`` solves.
     """
@@ -346,24 +342,37 @@ def couple_train(
             "the coupled passage superposes the cars' linear model: it needs "
             "vehicle_run.gravity_stiffness = false (the paper's linear reading), got true"
         )
-    step = float(response.time_step)
-    if hasattr(response, "sampler"):  # a deck of imported modes
-        sample = response.sampler(uncoupled.train, head, eccentricity=eccentricity, height=height)
-    else:
-        sample = DeckSampler(
-            response.model, uncoupled.train, head, eccentricity=eccentricity, height=height
-        )
+    sample = _sampler(response, uncoupled.train, head, eccentricity, height)
     iterate = functools.partial(
         _fixed_point,
         uncoupled,
         sample,
         head=head,
-        step=step,
+        step=float(response.time_step),
         tolerance=tolerance,
         maximum_iterations=maximum_iterations,
     )
-    motion = np.zeros(sample.shape)
+    motion, run, response, residuals, coarse = _converged(
+        iterate, solve, coarse_solve, uncoupled, response, sample.shape
+    )
+    return Coupling(run, response, uncoupled, motion, residuals, tolerance, coarse)
+
+
+def _converged(
+    iterate: Callable[..., tuple[np.ndarray, TrainRun, Any, list[float]]],
+    solve: Callable[[TrainRun], Any],
+    coarse_solve: Callable[[TrainRun], Any] | None,
+    uncoupled: TrainRun,
+    response: Any,
+    shape: tuple[int, ...],
+) -> tuple[np.ndarray, TrainRun, Any, tuple[float, ...], tuple[float, ...]]:
+    """The iteration from the uncoupled passage (first on the coarse bridge when there is one):
+    (the motion under the wheels, the cars' run, the bridge's response, the residuals of
+    ``solve``'s bridge, those of the coarse one), the uncoupled starts' trivial residuals
+    left out."""
+    motion = np.zeros(shape)
     coarse_residuals: list[float] = []
+    run = uncoupled
     if coarse_solve is not None:
         # to the coarse bridge's fixed point from its uncoupled passage, then the bridge's own
         # iteration from there (its first residual is the coarse fixed point's on this bridge)
@@ -371,20 +380,21 @@ def couple_train(
             coarse_solve, motion, uncoupled, coarse_solve(uncoupled)
         )
         response = solve(run)
-    else:
-        run = uncoupled
     motion, run, response, residuals = iterate(solve, motion, run, response)
     if coarse_solve is None:
         residuals = residuals[1:]  # the uncoupled start's trivial 1
-    return Coupling(
-        run,
-        response,
-        uncoupled,
-        motion,
-        tuple(residuals),
-        tolerance,
-        tuple(coarse_residuals[1:]),
-    )
+    return motion, run, response, tuple(residuals), tuple(coarse_residuals[1:])
+
+
+def _sampler(
+    response: Any, train: Train, head: np.ndarray, eccentricity: float, height: float
+) -> Any:
+    """The deck's motion under the train's wheels in responses like ``response``: a modes
+    file's sampler (:meth:`railbridge.bridge.imported_passage.ImportedResponse.sampler`), else
+    a :class:`DeckSampler` of the beam."""
+    if hasattr(response, "sampler"):  # a deck of imported modes
+        return response.sampler(train, head, eccentricity=eccentricity, height=height)
+    return DeckSampler(response.model, train, head, eccentricity=eccentricity, height=height)
 
 
 def _fixed_point(

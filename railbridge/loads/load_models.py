@@ -212,10 +212,28 @@ def passage_loads(
     times = np.arange(int(np.ceil(duration / time_step)) + 1) * time_step
     head = start + speed * times
     window = max(1, round(time_step / train_run.time_step))
+    loads, position = _moving_car_loads(train_run, load_model, points, head, window)
+    # a load only acts while on the span; outside its car's run it is zero by construction
+    return MovingLoads(
+        time=times,
+        position=position,
+        eccentricity=np.tile(track_eccentricity + points.y, train.number_of_cars),
+        height=np.full(position.shape[1], load_height),
+        loads=loads,
+    )
+
+
+def _moving_car_loads(
+    train_run: Any, load_model: str, points: LoadPoints, head: np.ndarray, window: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Every car's loads with the first car's centre at ``head`` (n_t,) [m], each averaged
+    over ``window`` of the cars' steps: (loads (n_t, n_loads, 5) [N, N m], their track
+    positions (n_t, n_loads) [m]), car by car, point by point."""
+    train = train_run.train
     n_points = points.x.size
     # filled car by car, column by column: no (steps x loads) temporaries beside the result
-    loads = np.zeros((times.size, train.number_of_cars * n_points, len(CONDENSED_LOADS)))
-    position = np.empty((times.size, train.number_of_cars * n_points))
+    loads = np.zeros((head.size, train.number_of_cars * n_points, len(CONDENSED_LOADS)))
+    position = np.empty((head.size, train.number_of_cars * n_points))
     for car in range(1, train.number_of_cars + 1):
         run = train_run.car_run(car)
         at = train_run.car_position(car, head)
@@ -229,14 +247,7 @@ def passage_loads(
                         at, run.position, moving_average(column, window), left=0.0, right=0.0
                     )
         position[:, first : first + n_points] = at[:, None] + points.x[None, :]
-    # a load only acts while on the span; outside its car's run it is zero by construction
-    return MovingLoads(
-        time=times,
-        position=position,
-        eccentricity=np.tile(track_eccentricity + points.y, train.number_of_cars),
-        height=np.full(position.shape[1], load_height),
-        loads=loads,
-    )
+    return loads, position
 
 
 def static_loads(
@@ -276,18 +287,10 @@ def static_loads(
         Height of the lateral force above the beam axis [m]: its torque is -h F_y.
     """
     vehicle = train.vehicle
-    wheels = vehicle.wheels()
-    static = static_wheel_loads(vehicle, gravity=gravity)
-    vertical = vertical_factor * np.array([static[w.name] for w in wheels])
-    lateral_per_wheel = np.full(len(wheels), lateral_force / len(wheels))
-    # the rail's lateral force on each wheel is minus the car's on the track
-    per_car = car_loads(vehicle, vertical, -lateral_per_wheel, load_model)
-    # the loads act at load_height; the lateral force at the rail (the condensation puts it at the
-    # wheels' level, the centre of gravity's height below the condensed point): move it to
-    # lateral_load_height (torque -h F_y about the beam axis)
-    cg_height = vehicle.centre_of_gravity[2] - float(np.mean([w.position[2] for w in wheels]))
-    rail_height = load_height - cg_height if load_model == "condensed" else load_height
-    per_car[:, _ROLL] += (rail_height - lateral_load_height) * per_car[:, _SWAY]
+    heights = (load_height, lateral_load_height)
+    per_car = _static_car_loads(
+        vehicle, vertical_factor, lateral_force, gravity, load_model, heights
+    )
     offsets = np.asarray(train.car_offsets, dtype=float)
     n_positions = positions.size
     points = load_points(vehicle, load_model, "gravity")
@@ -304,3 +307,30 @@ def static_loads(
         height=np.full(position.shape[1], load_height),
         loads=np.array(loads),
     )
+
+
+def _static_car_loads(
+    vehicle: VehicleType,
+    vertical_factor: float,
+    lateral_force: float,
+    gravity: float,
+    load_model: str,
+    heights: tuple[float, float],
+) -> np.ndarray:
+    """One car's static loads (n_points, 5) (:func:`static_loads`'s arguments; ``heights``:
+    the loads' and the lateral force's above the beam axis [m]), the lateral force's torque
+    about the beam axis taken at its own height."""
+    load_height, lateral_load_height = heights
+    wheels = vehicle.wheels()
+    static = static_wheel_loads(vehicle, gravity=gravity)
+    vertical = vertical_factor * np.array([static[w.name] for w in wheels])
+    lateral_per_wheel = np.full(len(wheels), lateral_force / len(wheels))
+    # the rail's lateral force on each wheel is minus the car's on the track
+    per_car = car_loads(vehicle, vertical, -lateral_per_wheel, load_model)
+    # the loads act at load_height; the lateral force at the rail (the condensation puts it at the
+    # wheels' level, the centre of gravity's height below the condensed point): move it to
+    # lateral_load_height (torque -h F_y about the beam axis)
+    cg_height = vehicle.centre_of_gravity[2] - float(np.mean([w.position[2] for w in wheels]))
+    rail_height = load_height - cg_height if load_model == "condensed" else load_height
+    per_car[:, _ROLL] += (rail_height - lateral_load_height) * per_car[:, _SWAY]
+    return per_car

@@ -114,6 +114,31 @@ class LinearVehicle:
         n_t, tail = w.shape[0], w.shape[2:]
         w = np.moveaxis(w.reshape(n_t, m, -1), 1, 0)  # (inputs, n_t, runs): matrices act on rows
         h = float(time_step)
+        q, velocity = self._trapezoidal(h, w)
+        rate = np.gradient(w, h, axis=1) if n_t > 1 else np.zeros_like(w)
+        d_q, k_q, d_w, k_w = self.contact_matrices
+        generalised = (
+            _apply(self.input_stiffness, w)
+            + _apply(self.input_damping, rate)
+            - _apply(self.damping, velocity)
+            - _apply(self.stiffness, q)
+        )
+        acceleration = _apply(np.linalg.inv(self.mass), generalised)
+        contact = _apply(d_w, rate) + _apply(k_w, w) - _apply(d_q, velocity) - _apply(k_q, q)
+
+        def back(values: np.ndarray) -> np.ndarray:
+            return np.moveaxis(values, 0, 1).reshape(n_t, values.shape[0], *tail)
+
+        return {
+            "q": back(q),
+            "velocity": back(velocity),
+            "acceleration": back(acceleration),
+            "contact": back(contact),
+        }
+
+    def _trapezoidal(self, h: float, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(q, q') (n_dofs, n_t, runs) from rest under the inputs w (n_inputs, n_t, runs) on
+        steps of h [s], by the trapezoidal rule as one linear recurrence of the state."""
         n = len(self.dofs)
         mass, damping, stiffness = self.mass, self.damping, self.stiffness
         # S dv = -(h C + h^2/2 K) v_n - h K q_n + h/2 K_w (w_n + w_n+1) + C_w (w_n+1 - w_n),
@@ -130,27 +155,7 @@ class LinearVehicle:
         forcing_v = _apply(inverse @ self.input_stiffness, 0.5 * h * (w[:, 1:] + w[:, :-1]))
         forcing_v += _apply(inverse @ self.input_damping, np.diff(w, axis=1))
         state = _recurrence(step, np.concatenate([0.5 * h * forcing_v, forcing_v]))
-        q, velocity = state[:n], state[n:]
-        rate = np.gradient(w, h, axis=1) if n_t > 1 else np.zeros_like(w)
-        d_q, k_q, d_w, k_w = self.contact_matrices
-        generalised = (
-            _apply(self.input_stiffness, w)
-            + _apply(self.input_damping, rate)
-            - _apply(damping, velocity)
-            - _apply(stiffness, q)
-        )
-        acceleration = _apply(np.linalg.inv(mass), generalised)
-        contact = _apply(d_w, rate) + _apply(k_w, w) - _apply(d_q, velocity) - _apply(k_q, q)
-
-        def back(values: np.ndarray) -> np.ndarray:
-            return np.moveaxis(values, 0, 1).reshape(n_t, values.shape[0], *tail)
-
-        return {
-            "q": back(q),
-            "velocity": back(velocity),
-            "acceleration": back(acceleration),
-            "contact": back(contact),
-        }
+        return state[:n], state[n:]
 
     def frequency_response(
         self, frequency: float, wheel_amplitudes: np.ndarray
@@ -240,19 +245,48 @@ def linear_vehicle(vehicle: VehicleType) -> LinearVehicle:
         Any vehicle type.
     """
     vehicle.check()
-    bodies = {b.name: b for b in vehicle.bodies()}
     dofs = tuple((b.name, d) for b in vehicle.bodies() for d in BODY_DOFS if d in b.free_dofs)
-    index = {dof: i for i, dof in enumerate(dofs)}
     inputs = tuple((w.name, d) for w in vehicle.wheels() for d in WHEEL_INPUTS)
-    input_index = {inp: i for i, inp in enumerate(inputs)}
-    n, m = len(dofs), len(inputs)
+    mass = _mass_matrix(vehicle, dofs)
+    stiffness, damping, input_stiffness, input_damping, contact = _spring_matrices(
+        vehicle, dofs, inputs
+    )
+    return LinearVehicle(
+        dofs=dofs,
+        inputs=inputs,
+        mass=_read_only(mass),
+        damping=_read_only(damping),
+        stiffness=_read_only(stiffness),
+        input_damping=_read_only(input_damping),
+        input_stiffness=_read_only(input_stiffness),
+        contact_matrices=tuple(_read_only(c) for c in contact),  # type: ignore[arg-type]
+    )
 
-    mass = np.zeros((n, n))
+
+def _mass_matrix(vehicle: VehicleType, dofs: tuple[tuple[str, str], ...]) -> np.ndarray:
+    """M on the body DOFs: each body's mass on its translations, its principal moments of
+    inertia on its rotations [kg, kg m^2]."""
+    bodies = {b.name: b for b in vehicle.bodies()}
+    mass = np.zeros((len(dofs), len(dofs)))
     inertia_axis = {"rx": 0, "ry": 1, "rz": 2}
-    for (body, dof), i in index.items():
+    for i, (body, dof) in enumerate(dofs):
         b = bodies[body]
         mass[i, i] = b.mass if dof in ("x", "y", "z") else b.inertia[inertia_axis[dof]]
+    return mass
 
+
+def _spring_matrices(
+    vehicle: VehicleType,
+    dofs: tuple[tuple[str, str], ...],
+    inputs: tuple[tuple[str, str], ...],
+) -> tuple[np.ndarray, ...]:
+    """Every suspension's stiffness and damping on the body DOFs and the wheel inputs, with the
+    kinematics of small rotations at its attachment point: (K, C, K_w, C_w, the contact rows
+    (D_q, K_q, D_w, K_w) of :class:`LinearVehicle`)."""
+    bodies = {b.name: b for b in vehicle.bodies()}
+    index = {dof: i for i, dof in enumerate(dofs)}
+    input_index = {inp: i for i, inp in enumerate(inputs)}
+    n, m = len(dofs), len(inputs)
     stiffness = np.zeros((n, n))
     damping = np.zeros((n, n))
     input_stiffness = np.zeros((n, m))
@@ -294,16 +328,7 @@ def linear_vehicle(vehicle: VehicleType) -> LinearVehicle:
         contact[1] += rows @ k @ upper
         contact[2] += rows @ c @ wheel
         contact[3] += rows @ k @ wheel
-    return LinearVehicle(
-        dofs=dofs,
-        inputs=inputs,
-        mass=_read_only(mass),
-        damping=_read_only(damping),
-        stiffness=_read_only(stiffness),
-        input_damping=_read_only(input_damping),
-        input_stiffness=_read_only(input_stiffness),
-        contact_matrices=tuple(_read_only(c) for c in contact),  # type: ignore[arg-type]
-    )
+    return stiffness, damping, input_stiffness, input_damping, tuple(contact)
 
 
 def input_positions(

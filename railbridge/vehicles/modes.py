@@ -143,6 +143,31 @@ def vehicle_modes(
     """
     if number_of_modes is not None:
         integer("number_of_modes", number_of_modes, minimum=1)
+    dofs, frequencies, shapes = _held_modes(vehicle, gravity, gravity_stiffness)
+    mass = _mass_diagonal(vehicle, dofs)
+    shapes = _resolve_repeated(frequencies, shapes, mass, dofs, vehicle.mirror_pairs)
+    energy = mass[:, None] * shapes**2
+    energy /= energy.sum(axis=0, keepdims=True)
+    labels = _labels(vehicle, dofs, shapes, energy)
+    count = len(frequencies) if number_of_modes is None else min(number_of_modes, len(frequencies))
+    arrays = [np.array(a) for a in (frequencies[:count], shapes[:, :count], energy[:, :count])]
+    for array in arrays:
+        array.setflags(write=False)
+    return VehicleModes(
+        frequencies=arrays[0],
+        labels=tuple(labels[:count]),
+        dofs=dofs,
+        shapes=arrays[1],
+        energy=arrays[2],
+        gravity_stiffness=gravity_stiffness,
+    )
+
+
+def _held_modes(
+    vehicle: VehicleType, gravity: float, gravity_stiffness: bool
+) -> tuple[tuple[tuple[str, str], ...], np.ndarray, np.ndarray]:
+    """Exudyn's undamped modes of the assembled vehicle, its wheels and held body DOFs held:
+    (the free body DOFs, the frequencies [Hz], the shapes on those DOFs)."""
     exudyn_system, system = assembled_vehicle(
         vehicle, gravity=gravity, gravity_stiffness=gravity_stiffness, settled=gravity_stiffness
     )
@@ -156,12 +181,18 @@ def vehicle_modes(
     coordinates = system.body_coordinates(mbs)
     dofs = tuple(coordinates)
     rows = np.array([coordinates[d] for d in dofs])
-    shapes = np.asarray(vectors)[rows, :]
     frequencies = np.sqrt(np.abs(np.asarray(values))) / (2.0 * np.pi)
-    mass = _mass_diagonal(vehicle, dofs)
-    shapes = _resolve_repeated(frequencies, shapes, mass, dofs, vehicle.mirror_pairs)
-    energy = mass[:, None] * shapes**2
-    energy /= energy.sum(axis=0, keepdims=True)
+    return dofs, frequencies, np.asarray(vectors)[rows, :]
+
+
+def _labels(
+    vehicle: VehicleType,
+    dofs: tuple[tuple[str, str], ...],
+    shapes: np.ndarray,
+    energy: np.ndarray,
+) -> list[str]:
+    """Each mode's name from its kinetic energy and shape per body and DOF
+    (:meth:`VehicleType.mode_label`)."""
     labels = []
     for k in range(shapes.shape[1]):
         by_body: dict[str, dict[str, float]] = {}
@@ -170,15 +201,4 @@ def vehicle_modes(
             by_body.setdefault(body, {})[dof] = float(energy[i, k])
             shape_by_body.setdefault(body, {})[dof] = float(shapes[i, k])
         labels.append(vehicle.mode_label(by_body, shape_by_body))
-    count = len(frequencies) if number_of_modes is None else min(number_of_modes, len(frequencies))
-    arrays = [np.array(a) for a in (frequencies[:count], shapes[:, :count], energy[:, :count])]
-    for array in arrays:
-        array.setflags(write=False)
-    return VehicleModes(
-        frequencies=arrays[0],
-        labels=tuple(labels[:count]),
-        dofs=dofs,
-        shapes=arrays[1],
-        energy=arrays[2],
-        gravity_stiffness=gravity_stiffness,
-    )
+    return labels

@@ -88,33 +88,38 @@ def choose_time_step(
     speed = number("speed", speed, "m/s", "positive")
     highest_frequency = number("highest_frequency", highest_frequency, "Hz", "positive")
     if time_step is not None:
-        time_step = number("time_step", time_step, "s", "positive")
-        if (
-            shortest_notch is not None
-            and shortest_notch / speed < MINIMUM_STEPS_PER_NOTCH * time_step
-        ):
-            warnings.warn(
-                f"time step {time_step:g} s puts {shortest_notch / speed / time_step:.1f} steps on "
-                f"the shortest notch (b / V = {shortest_notch / speed:g} s); at least "
-                f"{MINIMUM_STEPS_PER_NOTCH} are needed to resolve it",
-                RailbridgeWarning,
-                stacklevel=2,
-            )
-        if 1.0 / highest_frequency < MINIMUM_STEPS_PER_PERIOD * time_step:
-            warnings.warn(
-                f"time step {time_step:g} s puts {1 / highest_frequency / time_step:.1f} steps "
-                f"on a period of the highest mode ({highest_frequency:g} Hz); at least "
-                f"{MINIMUM_STEPS_PER_PERIOD} are needed",
-                RailbridgeWarning,
-                stacklevel=2,
-            )
-        return float(time_step)
+        return _checked_step(time_step, speed, highest_frequency, shortest_notch)
     candidates = [1.0 / (STEPS_PER_PERIOD * highest_frequency)]
     if shortest_wavelength is not None:
         candidates.append(shortest_wavelength / (POINTS_PER_WAVELENGTH * speed))
     if shortest_notch is not None:
         candidates.append(shortest_notch / (STEPS_PER_NOTCH * speed))
     return min(candidates)
+
+
+def _checked_step(
+    time_step: float, speed: float, highest_frequency: float, shortest_notch: float | None
+) -> float:
+    """A user's step [s], checked: warned about when it puts fewer than ten steps on a notch
+    or on a period of the highest frequency [Hz]."""
+    time_step = number("time_step", time_step, "s", "positive")
+    if shortest_notch is not None and shortest_notch / speed < MINIMUM_STEPS_PER_NOTCH * time_step:
+        warnings.warn(
+            f"time step {time_step:g} s puts {shortest_notch / speed / time_step:.1f} steps on "
+            f"the shortest notch (b / V = {shortest_notch / speed:g} s); at least "
+            f"{MINIMUM_STEPS_PER_NOTCH} are needed to resolve it",
+            RailbridgeWarning,
+            stacklevel=3,
+        )
+    if 1.0 / highest_frequency < MINIMUM_STEPS_PER_PERIOD * time_step:
+        warnings.warn(
+            f"time step {time_step:g} s puts {1 / highest_frequency / time_step:.1f} steps "
+            f"on a period of the highest mode ({highest_frequency:g} Hz); at least "
+            f"{MINIMUM_STEPS_PER_PERIOD} are needed",
+            RailbridgeWarning,
+            stacklevel=3,
+        )
+    return float(time_step)
 
 
 @dataclass(frozen=True, slots=True)

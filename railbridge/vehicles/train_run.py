@@ -208,27 +208,34 @@ def run_train(
     number("span_length", span_length, "m", "positive")
     choice("extent", extent, EXTENTS)
     check_notch_cars(train, irregularities)
-    vehicle = train.vehicle
     start, end = run_extent(train, irregularities, span_length=span_length, extent=extent)
-    wheels = tuple(w.name for w in vehicle.wheels())
+    firsts, car_runs = _shared_runs(train, irregularities)
+    runs = tuple(
+        run_on_rigid_deck(
+            train.vehicle,
+            irregularities,
+            speed=speed,
+            start=start,
+            end=end,
+            gravity=gravity,
+            options=options,
+            car_number=car,
+        )
+        for car in firsts
+    )
+    return TrainRun(train=train, speed=speed, runs=runs, car_runs=car_runs)
+
+
+def _shared_runs(train: Train, irregularities: Any) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """(the first car of each distinct excitation, which is the one simulated; for each car,
+    the index of its excitation's run)."""
+    wheels = tuple(w.name for w in train.vehicle.wheels())
     keys: dict[tuple, int] = {}
-    runs: list[VehicleRun] = []
-    car_runs = []
+    firsts, car_runs = [], []
     for car in range(1, train.number_of_cars + 1):
         key = _excitation_key(irregularities, car, wheels)
         if key not in keys:
-            keys[key] = len(runs)
-            runs.append(
-                run_on_rigid_deck(
-                    vehicle,
-                    irregularities,
-                    speed=speed,
-                    start=start,
-                    end=end,
-                    gravity=gravity,
-                    options=options,
-                    car_number=car,
-                )
-            )
+            keys[key] = len(firsts)
+            firsts.append(car)
         car_runs.append(keys[key])
-    return TrainRun(train=train, speed=speed, runs=tuple(runs), car_runs=tuple(car_runs))
+    return tuple(firsts), tuple(car_runs)
