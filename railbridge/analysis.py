@@ -425,6 +425,7 @@ class _Provenance:
 
     @classmethod
     def of(cls, scenario: Scenario) -> _Provenance:
+        """The scenario's name, description and file hash."""
         path = scenario.path
         return cls(scenario.meta.name, scenario.describe(), file_hash(path) if path else None)
 
