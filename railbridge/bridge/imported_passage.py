@@ -63,65 +63,14 @@ def beam_modes_file(
     statics at the nodes and, for each section at a node, at a point just inside the element
     its force is read on (:func:`_inside_stations`: there the load on that element enters the
     section force, the line's jump), where the shapes are the elements' interpolation."""
-    from ..loads.moving_loads import ElementLoads, MovingLoads
-    from .parameters import DOF_NAMES
-    from .sections import SECTION_FORCES, Readings, read
+    from .sections import Readings
 
     sections = sections or {}
     shapes = np.asarray(modes.shapes, dtype=float)
     nodes = np.asarray(model.node_positions, dtype=float)
-    inside = _inside_stations(model, sections)
-    stations = np.union1d(nodes, inside)
-    at_node = np.isin(stations, nodes)
-    keys = [FORCE_KEYS[force] for force in SECTION_FORCES]
-    out_sections = {}
-    for label, x in sections.items():
-        values = Readings.sections(model, [x]).stiffness @ shapes
-        out_sections[label] = (float(x), {k: values[i] for i, k in enumerate(keys)})
-    readings = Readings.reactions(model)
-    reactions = readings.stiffness @ shapes
-    section_readings = Readings.join(
-        [Readings.sections(model, [x]) for x in sections.values()] + [readings]
-    )
-    labels = [f"{label} {k}" for label in sections for k in keys] + list(readings.names)
-    # influence lines: the static response to a unit force on each node's uz, uy, a unit
-    # torque on its rx; at the inside stations, to the unit load on its element
-    import scipy.sparse.linalg
-
-    free = np.asarray(model.free_dofs, dtype=int)
-    factor = scipy.sparse.linalg.splu(model.stiffness_matrix[free][:, free].tocsc())
-    influence: dict[str, dict[str, np.ndarray]] = {}
-    for component, (kind, dof) in enumerate(
-        (("vertical", "uz"), ("lateral", "uy"), ("torque", "rx"))
-    ):
-        loaded = np.arange(model.number_of_nodes) * len(DOF_NAMES) + DOF_NAMES.index(dof)
-        unit = np.zeros((model.number_of_dofs, loaded.size))
-        unit[loaded, np.arange(loaded.size)] = 1.0
-        displacement = np.zeros_like(unit)
-        displacement[free] = factor.solve(unit[free])
-        # a reaction: K u - f at its DOF (a unit force on the bearing's own node goes into it)
-        at_bearing = unit[np.asarray(model.constrained_dofs, dtype=int)]
-        on_nodes = section_readings.stiffness @ displacement
-        on_nodes[len(labels) - len(readings.names) :] -= at_bearing
-        lines = np.zeros((len(labels), stations.size))
-        lines[:, at_node] = on_nodes
-        if inside.size:
-            # the section force with its element's load term (Readings: K u - f on the element)
-            values = np.zeros((inside.size, 1, 5))
-            values[:, 0, component] = 1.0
-            moving = MovingLoads(
-                time=np.arange(inside.size, dtype=float),
-                position=inside[:, None],
-                eccentricity=np.zeros(1),
-                height=np.zeros(1),
-                loads=values,
-            )
-            element_loads = ElementLoads.of(model, moving, "consistent")
-            force = element_loads.nodal.toarray()
-            static = np.zeros((inside.size, model.number_of_dofs))
-            static[:, free] = factor.solve(force[:, free].T).T
-            lines[:, ~at_node] = read(section_readings, static, element_loads=element_loads).T
-        influence[kind] = {label: lines[i] for i, label in enumerate(labels)}
+    stations = np.union1d(nodes, _inside_stations(model, sections))
+    out_sections, reactions = _per_mode_results(model, shapes, sections)
+    influence = _influence_lines(model, sections, stations)
 
     def along(component: str) -> np.ndarray:
         return Readings.displacements(model, stations, component).stiffness @ shapes
@@ -138,11 +87,106 @@ def beam_modes_file(
         lateral=along("uy"),
         rotation=along("rx"),
         sections=out_sections,
-        reactions={label: reactions[i] for i, label in enumerate(readings.names)},
+        reactions=reactions,
         influence=influence["vertical"],
         lateral_influence=influence["lateral"],
         torque_influence=influence["torque"],
     )
+
+
+def _section_readings(model: Any, sections: dict[str, float]) -> tuple[Any, list[str], int]:
+    """The six section forces at every named section, then every bearing's reaction, as one
+    set of readings: (the readings, their labels ``"midspan My_N_m"`` and ``"start uz"``, the
+    number of reactions)."""
+    from .sections import SECTION_FORCES, Readings
+
+    keys = [FORCE_KEYS[force] for force in SECTION_FORCES]
+    reactions = Readings.reactions(model)
+    readings = Readings.join(
+        [Readings.sections(model, [x]) for x in sections.values()] + [reactions]
+    )
+    labels = [f"{label} {k}" for label in sections for k in keys] + list(reactions.names)
+    return readings, labels, len(reactions.names)
+
+
+def _per_mode_results(
+    model: Any, shapes: np.ndarray, sections: dict[str, float]
+) -> tuple[dict[str, Any], dict[str, np.ndarray]]:
+    """Each named section's six section forces per mode (the stiffness rows of its readings on
+    the shapes), with its x, and every bearing's reaction per mode (K phi at the held DOF)."""
+    from .sections import SECTION_FORCES, Readings
+
+    keys = [FORCE_KEYS[force] for force in SECTION_FORCES]
+    out_sections = {}
+    for label, x in sections.items():
+        values = Readings.sections(model, [x]).stiffness @ shapes
+        out_sections[label] = (float(x), {k: values[i] for i, k in enumerate(keys)})
+    readings = Readings.reactions(model)
+    reactions = readings.stiffness @ shapes
+    return out_sections, {label: reactions[i] for i, label in enumerate(readings.names)}
+
+
+def _influence_lines(
+    model: Any, sections: dict[str, float], stations: np.ndarray
+) -> dict[str, dict[str, np.ndarray]]:
+    """The influence lines of every section force and reaction at the stations, for a unit
+    ``"vertical"`` force, ``"lateral"`` force and ``"torque"``: the static response to the unit
+    load on each node's uz, uy, rx; at the stations inside an element (:func:`_inside_stations`),
+    to the unit load on that element."""
+    import scipy.sparse.linalg
+
+    from .parameters import DOF_NAMES
+
+    readings, labels, n_reactions = _section_readings(model, sections)
+    at_node = np.isin(stations, np.asarray(model.node_positions, dtype=float))
+    free = np.asarray(model.free_dofs, dtype=int)
+    factor = scipy.sparse.linalg.splu(model.stiffness_matrix[free][:, free].tocsc())
+    influence: dict[str, dict[str, np.ndarray]] = {}
+    for component, (kind, dof) in enumerate(
+        (("vertical", "uz"), ("lateral", "uy"), ("torque", "rx"))
+    ):
+        loaded = np.arange(model.number_of_nodes) * len(DOF_NAMES) + DOF_NAMES.index(dof)
+        unit = np.zeros((model.number_of_dofs, loaded.size))
+        unit[loaded, np.arange(loaded.size)] = 1.0
+        displacement = np.zeros_like(unit)
+        displacement[free] = factor.solve(unit[free])
+        # a reaction: K u - f at its DOF (a unit force on the bearing's own node goes into it)
+        at_bearing = unit[np.asarray(model.constrained_dofs, dtype=int)]
+        on_nodes = readings.stiffness @ displacement
+        on_nodes[len(labels) - n_reactions :] -= at_bearing
+        lines = np.zeros((len(labels), stations.size))
+        lines[:, at_node] = on_nodes
+        if not np.all(at_node):
+            inside = stations[~at_node]
+            lines[:, ~at_node] = _inside_lines(model, readings, factor, inside, component)
+        influence[kind] = {label: lines[i] for i, label in enumerate(labels)}
+    return influence
+
+
+def _inside_lines(
+    model: Any, readings: Any, factor: Any, inside: np.ndarray, component: int
+) -> np.ndarray:
+    """(n_readings, n_inside) the readings under a unit load ``component`` (0 vertical force,
+    1 lateral force, 2 torque) at each station inside an element: the section force with its
+    element's load term (K u - f on the element), ``factor`` the free stiffness' LU."""
+    from ..loads.moving_loads import ElementLoads, MovingLoads
+    from .sections import read
+
+    free = np.asarray(model.free_dofs, dtype=int)
+    values = np.zeros((inside.size, 1, 5))
+    values[:, 0, component] = 1.0
+    moving = MovingLoads(
+        time=np.arange(inside.size, dtype=float),
+        position=inside[:, None],
+        eccentricity=np.zeros(1),
+        height=np.zeros(1),
+        loads=values,
+    )
+    element_loads = ElementLoads.of(model, moving, "consistent")
+    force = element_loads.nodal.toarray()
+    static = np.zeros((inside.size, model.number_of_dofs))
+    static[:, free] = factor.solve(force[:, free].T).T
+    return read(readings, static, element_loads=element_loads).T
 
 
 @dataclass(frozen=True)
@@ -515,6 +559,44 @@ def chain_modes(decks: list[ImportedModes], *, name: str, source: str) -> Import
     if len(decks) < 2:
         raise ParameterError(f"a chain needs at least two decks, got {len(decks)}")
     offsets = np.concatenate(([0.0], np.cumsum([deck.span_length for deck in decks])))
+    pieces = _stretches(decks, offsets)
+    stations = np.concatenate([x for _, x in pieces])
+    order = np.argsort(np.concatenate([deck.frequencies for deck in decks]), kind="stable")
+    shapes, sections, reactions, lines = _merged(decks, pieces, offsets, stations.size)
+    ratios = [deck.damping_ratios for deck in decks]
+    return ImportedModes(
+        name=name,
+        source=source,
+        span_length=float(offsets[-1]),
+        stations=stations,
+        frequencies=np.concatenate([deck.frequencies for deck in decks])[order],
+        modal_masses=np.concatenate([deck.modal_masses for deck in decks])[order],
+        damping_ratios=None if any(r is None for r in ratios) else np.concatenate(ratios)[order],
+        vertical=shapes["v"][:, order],
+        lateral=shapes["l"][:, order],
+        rotation=shapes["r"][:, order],
+        sections={k: (x, {f: v[order] for f, v in fs.items()}) for k, (x, fs) in sections.items()},
+        reactions={k: v[order] for k, v in reactions.items()},
+        influence=lines["vertical"],
+        lateral_influence=lines["lateral"],
+        torque_influence=lines["torque"],
+        joints=tuple(float(x + JOINT / 2) for x in offsets[1:-1]),
+        # each deck's own max(30 Hz, 1.5 n0, n3), the largest: not the merged decks' third mode
+        counting=max(deck.counting_frequency for deck in decks),
+    )
+
+
+def _stretches(
+    decks: list[ImportedModes], offsets: np.ndarray
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each deck's stations on its own span and their track positions (the first one
+    :data:`JOINT` after the joint, but on the first deck).
+
+    Raises
+    ------
+    ParameterError
+        A deck whose shapes do not vanish at its ends.
+    """
     pieces = []
     for k, deck in enumerate(decks):
         on = (deck.stations >= 0.0) & (deck.stations <= deck.span_length)
@@ -530,9 +612,19 @@ def chain_modes(decks: list[ImportedModes], *, name: str, source: str) -> Import
         if k:
             x[0] += JOINT  # just after the joint: the last deck's stretch ends at the joint
         pieces.append((np.flatnonzero(on), x))
-    stations = np.concatenate([x for _, x in pieces])
-    n_s = stations.size
-    order = np.argsort(np.concatenate([deck.frequencies for deck in decks]), kind="stable")
+    return pieces
+
+
+def _merged(
+    decks: list[ImportedModes],
+    pieces: list[tuple[np.ndarray, np.ndarray]],
+    offsets: np.ndarray,
+    n_s: int,
+) -> tuple[dict[str, np.ndarray], dict[str, Any], dict[str, np.ndarray], dict[str, Any]]:
+    """The decks' shapes (``"v"``, ``"l"``, ``"r"``) on the chain's ``n_s`` stations, each
+    deck's modes on its own stretch and zero on the others; its sections, reactions and
+    influence lines prefixed ``"span K "`` (zero off its stretch), the modes in the decks'
+    order."""
     shapes = {key: np.zeros((n_s, sum(d.number_of_modes for d in decks))) for key in "vlr"}
     sections, reactions = {}, {}
     lines: dict[str, dict[str, np.ndarray]] = {"vertical": {}, "lateral": {}, "torque": {}}
@@ -557,24 +649,4 @@ def chain_modes(decks: list[ImportedModes], *, name: str, source: str) -> Import
                 line[rows] = values[kept]
                 lines[kind][prefix + label] = line
         row, column = row + x.size, column + deck.number_of_modes
-    ratios = [deck.damping_ratios for deck in decks]
-    return ImportedModes(
-        name=name,
-        source=source,
-        span_length=float(offsets[-1]),
-        stations=stations,
-        frequencies=np.concatenate([deck.frequencies for deck in decks])[order],
-        modal_masses=np.concatenate([deck.modal_masses for deck in decks])[order],
-        damping_ratios=None if any(r is None for r in ratios) else np.concatenate(ratios)[order],
-        vertical=shapes["v"][:, order],
-        lateral=shapes["l"][:, order],
-        rotation=shapes["r"][:, order],
-        sections={k: (x, {f: v[order] for f, v in fs.items()}) for k, (x, fs) in sections.items()},
-        reactions={k: v[order] for k, v in reactions.items()},
-        influence=lines["vertical"],
-        lateral_influence=lines["lateral"],
-        torque_influence=lines["torque"],
-        joints=tuple(float(x + JOINT / 2) for x in offsets[1:-1]),
-        # each deck's own max(30 Hz, 1.5 n0, n3), the largest: not the merged decks' third mode
-        counting=max(deck.counting_frequency for deck in decks),
-    )
+    return shapes, sections, reactions, lines
