@@ -6,7 +6,7 @@ quarter span, mid-span and the first bearing, every reaction, the influence line
 vertical force, lateral force and torque). The oracles are independent of the imported path:
 our FE passage in Exudyn (the beam's 438 DOFs, its Rayleigh damping), the coupled cars and
 closed-form modes in one ODE system by ``solve_ivp`` (:func:`railbridge.verification.
-coupled_vehicle_ode`), our beam's own EN 1991-2 sweep.
+oracles.linear_car.coupled_vehicle_ode`), our beam's own EN 1991-2 sweep.
 """
 
 from __future__ import annotations
@@ -25,12 +25,12 @@ from railbridge.bridge.imported import ImportedBridge
 from railbridge.errors import ParameterError, RailbridgeWarning
 from railbridge.quantities import TABLE4
 from railbridge.scenario import load_scenario
-from railbridge.verification import train_part_maxima
+from railbridge.verification.imported import train_part_maxima
 
 
 def write_deck(folder, bridge, **options):
     """Our beam as a bridge file naming its modes file (the manual's helper)."""
-    from railbridge.verification import imported_beam_bridge
+    from railbridge.verification.imported import imported_beam_bridge
 
     return imported_beam_bridge(folder, bridge, **options)
 
@@ -45,7 +45,8 @@ def paper_runs(tmp_path_factory):
 
 
 def test_the_paper_scenario_on_imported_modes_against_our_fe_passage(paper_runs):
-    # every Table 4 maximum within 1 % of the FE passage's train part (the issue's target);
+    # every Table 4 maximum within 1 % of the FE passage's train part (the accuracy required of
+    # a bridge imported from its modes against the same beam's FE passage);
     # measured: 0.6 % on the horizontal moment, the others 0.03-0.7 %
     imported, fe, base = paper_runs
     for item in TABLE4:
@@ -91,7 +92,10 @@ def test_the_coupled_interaction_on_imported_modes_against_the_independent_ode(t
     # two cars coupled to the deck given by its modes file, against the cars' linear model and
     # the beam's closed-form modes in one ODE system (the oracle of tests/
     # test_interaction_scenario.py): the same tolerances as our own beam there
-    from railbridge.verification import coupled_scenario, coupled_scenario_comparison
+    from railbridge.verification.coupled_scenario import (
+        coupled_scenario,
+        coupled_scenario_comparison,
+    )
 
     scenario = coupled_scenario(2, 20.0, "modal")
     path = write_deck(tmp_path, scenario.bridge, ratios=0.0, eccentricity=0.0)
@@ -155,8 +159,10 @@ def test_the_check_on_an_imported_two_span_deck(tmp_path):
     imported = load_bridge(path)
     assert imported.geometry.number_of_spans == 2
     trains = hslm_a_trains()[:1]
-    ours = check_bridge(imported, 160 / 3.6, trains=trains, speed_step=20 / 3.6)
-    theirs = check_bridge(bridge, 160 / 3.6, trains=trains, speed_step=20 / 3.6)
+    options = {"trains": trains, "speed_step": 20 / 3.6, "damping_ratio": 0.015}
+    with pytest.warns(RailbridgeWarning, match="not the bridge file's own damping_ratio = 0.03"):
+        theirs = check_bridge(bridge, 160 / 3.6, **options)
+    ours = check_bridge(imported, 160 / 3.6, **options)  # the modes file's own ratios differ
     assert ours.first_frequency == pytest.approx(theirs.first_frequency, rel=1e-6)
     assert ours.counting_frequency == pytest.approx(theirs.counting_frequency, rel=1e-6)
     np.testing.assert_allclose(ours.sweeps[0].span_static, theirs.sweeps[0].span_static, rtol=2e-3)
@@ -212,8 +218,11 @@ def test_the_commands_on_a_scenario_and_a_study_naming_an_imported_deck(tmp_path
 
     write_deck(tmp_path, load_bridge("box-girder-36m"), modes=20)
     base = (load_scenario("paper-n5").path).read_text(encoding="utf-8")
-    text = base.replace('bridge = "box-girder-36m"', 'bridge = "deck.toml"').replace(
-        'reference = "paper-table4 n5"\n', ""
+    # (a deck of imported modes has no load scheme: the key would be given but unused)
+    text = (
+        base.replace('bridge = "box-girder-36m"', 'bridge = "deck.toml"')
+        .replace('reference = "paper-table4 n5"\n', "")
+        .replace('load_scheme = "consistent"\n', "")
     )
     (tmp_path / "scenario.toml").write_text(text, encoding="utf-8")
     output = tmp_path / "out"
@@ -241,7 +250,7 @@ def test_a_chain_of_simply_supported_decks_against_our_single_span_fe():
     # forces 18 m further back), with that span's Rayleigh damping (the chain's decks carry it
     # mode by mode); measured 0.18 % (moment), 0.40 % (bearings), 0.08 % (deflection) of the
     # peaks (the manual's checks)
-    from railbridge.verification import chain_checks
+    from railbridge.verification.imported_chain import chain_checks
 
     chain = load_bridge("chain-2x18m")
     assert chain.geometry.support_positions == (0.0, 18.0, 36.0)

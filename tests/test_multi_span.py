@@ -25,7 +25,7 @@ from railbridge.bridge.sections import Readings
 from railbridge.codes.en1991 import en1991_determinant_length
 from railbridge.errors import ParameterError
 from railbridge.loads.moving_loads import MovingLoads
-from railbridge.verification import three_moment_reactions
+from railbridge.verification.oracles.continuous_beam import three_moment_reactions
 
 CLAMPED_PINNED = 3.926602312
 """lambda L of the first mode of a clamped-pinned beam (Blevins, table 8-1) [-]."""
@@ -159,7 +159,7 @@ def test_the_check_reads_every_span_and_uses_the_continuous_determinant_length()
     bridge = load_bridge("box-girder-2x18m")
     force = 200e3
     one = AxleTrain("one axle", np.array([0.0]), np.array([force]))
-    check = check_bridge(bridge, 300 / 3.6, speed_step=20 / 3.6, trains=[one])
+    check = check_bridge(bridge, 300 / 3.6, speed_step=20 / 3.6, trains=[one], damping_ratio="file")
     assert check.phi2 == pytest.approx(1.44 / (math.sqrt(1.2 * 18.0) - 0.2) + 0.82)
     assert check.required[0]
     sweep = check.sweeps[0]

@@ -16,16 +16,17 @@ import pytest
 from railbridge.loads.condensation import condense, expand_resultant
 from railbridge.track.irregularities import IrregularitySet, load_irregularities
 from railbridge.vehicles import RunOptions, run_on_rigid_deck
-from railbridge.verification import (
-    fitted_phasor,
+from railbridge.verification.car_response import (
     harmonic_rails,
-    response_loads,
     slowest_decay_time,
     steady_state_against_response,
 )
+from railbridge.verification.oracles.linear_car import response_loads
+from railbridge.verification.oracles.phasor import fitted_phasor
 
 FREQUENCY_RESPONSE_TOLERANCE = 0.01
-"""The issue's target: steady-state amplitude and phase within 1 % of the frequency response."""
+"""Steady-state amplitude and phase within 1 % of the frequency response: room for the time
+step's error and for the fit of the steady state, while a wrong model would be far off."""
 STEP = 2e-3
 """Time step of these runs [s]: Newmark's period error at 3.3 Hz is (w h)^2 / 12 = 1.4e-4."""
 SPEED = 20.0

@@ -1,13 +1,15 @@
 """The beam deck against the paper's Table 3 (bridge modes of its shell model).
 
-Source: the paper's Table 3 as cleaned in ``shared/paper/TABLES.md`` and stored in
-``models/published/paper-table3.toml``: mode 1, bending, 3.307 Hz; mode 9, torsion, 18.16 Hz (the
-rows carrying a ``beam_mode``). The paper says its beam model matches the shell model's first
-bending mode closely and not the higher shell modes, so only these two are compared. The effect
-of the three rotary-inertia readings of Table 2 (none, rho I, the paper's Ir_y) is checked too.
+Source: the paper's Table 3 as stored in ``models/published/paper-table3.toml``: mode 1,
+bending, 3.307 Hz; mode 9, torsion, 18.16 Hz (the rows carrying a ``beam_mode``). The paper says
+its beam model matches the shell model's first bending mode closely and not the higher shell
+modes, so only these two are compared. The effect of the three rotary-inertia readings of Table 2
+(none, rho I, the paper's Ir_y) is checked too.
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import numpy as np
 import pytest
@@ -33,6 +35,10 @@ EIGENSOLVER_TOLERANCE = 1e-8
 NUMBER_OF_MODES = 12
 """Holds the first vertical bending and the first torsion mode in every reading [-]."""
 
+PAPER_BENDING_MASS_INERTIA = 1134090.97
+"""The paper's Ir_y, Table 2 [kg m^2/m]: the bridge file leaves it out (no run uses it), the
+"table" reading takes it."""
+
 
 @pytest.fixture(scope="module")
 def table3():
@@ -43,8 +49,12 @@ def table3():
 
 @pytest.fixture(scope="module")
 def modes_by_reading(bridge):
+    section = dataclasses.replace(bridge.section, bending_mass_inertia=PAPER_BENDING_MASS_INERTIA)
+    with_table = dataclasses.replace(bridge, section=section)
     return {
-        reading: exudyn_beam_modes(bridge, NUMBER_OF_MODES, rotary_inertia=reading)
+        reading: exudyn_beam_modes(
+            with_table if reading == "table" else bridge, NUMBER_OF_MODES, rotary_inertia=reading
+        )
         for reading in ("none", "section", "table")
     }
 

@@ -5,12 +5,15 @@ The ten HSLM-A trains of EN 1991-2 are generated from their four parameters by t
 rule of the standard's figure (:func:`hslm_a`).
 
 Source of HSLM-A: EN 1991-2:2003, 6.4.6.1.1, Figure 6.12 and Table 6.3 (the universal dynamic
-train HSLM-A; the brief's "Annex E, Table E.1" numbering). The parameters N (intermediate
-coaches), D (coach length), d (bogie axle spacing) and P (point force) below, and the rule, agree
-in six public implementations (recorded in ``shared/CODES.md``); the rule: a power car with axles
-at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart), N + 1 shared
-(Jacobs) bogies of two axles d apart with their centres D apart, the first at 18.7625 + D from
-the head, and the rear half the mirror image of the front: 2 N + 14 axles over
+train HSLM-A; some summaries number it Annex E, Table E.1). The parameters N (intermediate
+coaches), D (coach length), d (bogie axle spacing) and P (point force) below, and the rule, were
+read from open implementations of the standard's tables, not from its printed text; they agree
+with the axle lists of UPM's caldintav v3.0 (github.com/khanh-nguyen-gia/caldintav) and of
+SincBridgeDynamics.jl (github.com/antonioaro/SincBridgeDynamics.jl, ``src/TRAIN_MODELS.jl``):
+``tests/test_hslm.py`` compares A1's axles and every train's length with them. The rule: a power
+car with axles at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart),
+N + 1 shared (Jacobs) bogies of two axles d apart with their centres D apart, the first at
+18.7625 + D from the head, and the rear half the mirror image of the front: 2 N + 14 axles over
 37.525 + (N + 2) D m, all of load P.
 
 HSLM-B (:func:`hslm_b`, for simply supported spans under 7 m, EN 1991-2 6.4.6.1.1(2) and Table
@@ -36,7 +39,7 @@ import numpy as np
 from ..arguments import integer, number
 from ..errors import ParameterError
 from ..parameters.catalogue import read_toml, resolve
-from ..parameters.schema import Meta, Parameters, build_table, quantity_field
+from ..parameters.schema import Meta, Parameters, build_table, quantity_field, warn_unused
 
 __all__ = [
     "HSLM_A",
@@ -256,11 +259,12 @@ class AxleGroup(Parameters):
     loads : tuple of float, optional
         Each axle's load [N].
     count : int
-        How many such groups in a row [-].
+        How many such groups in a row [-]; 1 by default.
     pitch : float
-        From one repeated group's first axle to the next's [m] (``count`` > 1).
+        From one repeated group's first axle to the next's [m] (used with ``count`` > 1).
     gap : float
-        From the (last repeated) group's last axle to the next group's first [m].
+        From the (last repeated) group's last axle to the next group's first [m] (not used by
+        the last group).
     """
 
     axles: tuple[float, ...] = quantity_field("m", "non_negative", bounds=(0.0, 1000.0))
@@ -294,6 +298,11 @@ class AxleGroup(Parameters):
                 f"the repeated groups would overlap [m]"
             )
 
+    def _unused(self, given: frozenset[str]) -> dict[str, str]:
+        if "pitch" in given and self.count == 1:
+            return {"pitch": "the group is not repeated (count = 1)"}
+        return {}
+
     def axle_loads(self) -> list[float]:
         """Each axle's load [N]."""
         return list(self.loads) if self.loads is not None else [self.load] * len(self.axles)
@@ -306,6 +315,11 @@ def load_axle_train(name_or_path: str | Path) -> AxleTrain:
     ------
     ParameterError
         Naming the file, the group and the key.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a group's ``pitch`` without repetition, and the last group's ``gap``.
     """
     path = resolve("axle_trains", name_or_path)
     document = read_toml(path)
@@ -330,6 +344,10 @@ def load_axle_train(name_or_path: str | Path) -> AxleTrain:
             positions.extend(start + x for x in group.axles)
             loads.extend(group.axle_loads())
         cursor = positions[-1] + group.gap
+        if number_ == len(groups) and "gap" in table:
+            warn_unused(
+                path, f"group {number_}", "gap", table["gap"], "m", "no group follows the last"
+            )
     return AxleTrain(
         name=meta.name, positions=np.array(positions), loads=np.array(loads), source=meta.source
     )

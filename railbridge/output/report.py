@@ -19,6 +19,7 @@ The ``railbridge`` command draws two of the figures in a fork of its process mea
 from __future__ import annotations
 
 import math
+import os
 import warnings
 from pathlib import Path
 from typing import Any
@@ -30,11 +31,15 @@ from ..quantities import TABLE4, display, display_scale
 from ..results import compare_with_published
 
 __all__ = [
+    "CHECK_FILES",
+    "CHECK_STORE",
     "check_report",
+    "format_check",
     "format_summary",
     "markdown_report",
     "published_column",
     "summarise",
+    "write_check",
     "write_report",
     "write_results",
 ]
@@ -177,18 +182,33 @@ def _imported_section(summary: dict[str, Any]) -> list[str]:
     ]
 
 
+def _has_paper(summary: dict[str, Any]) -> bool:
+    """Whether the run compares with a published column (its scenario names one in ``[meta]
+    reference``): the paper's columns are printed only then."""
+    return any("paper" in row for row in summary["table4"])
+
+
 def format_summary(summary: dict[str, Any]) -> str:
-    """Plain-text table of a summary."""
-    lines = [
-        "diff: (|model| - |paper|) / |paper|; * the signs differ",
-        f"{'result':<36} {'model':>11} {'paper':>11} {'diff':>9}  unit",
-    ]
+    """Plain-text table of a summary (the published column and the differences only where the
+    scenario names its published column)."""
+    paper_columns = _has_paper(summary)
+    if paper_columns:
+        lines = [
+            "diff: (|model| - |paper|) / |paper|; * the signs differ",
+            f"{'result':<36} {'model':>11} {'paper':>11} {'diff':>9}  unit",
+        ]
+    else:
+        lines = [f"{'result':<36} {'maximum':>11}  unit"]
     for row in summary["table4"]:
         factor, unit = display_scale(row["unit"])
+        value = f"{row['result']:<36} {row['value'] * factor:11.1f}"
+        if not paper_columns:
+            lines.append(f"{value}  {unit}")
+            continue
         paper = f"{row['paper'] * factor:11.1f}" if "paper" in row else f"{'':>11}"
         sign = " " if row.get("same_sign", True) else "*"
         diff = f"{100 * row['relative_difference']:+7.1f}%{sign}" if "paper" in row else f"{'':>9}"
-        lines.append(f"{row['result']:<36} {row['value'] * factor:11.1f} {paper} {diff}  {unit}")
+        lines.append(f"{value} {paper} {diff}  {unit}")
     lines.append(
         f"deck vertical acceleration (<= {summary['acceleration_cutoff_hz']:.0f} Hz): "
         f"{summary['deck_vertical_acceleration_max_m_s2']:.3f} m/s^2; mid-span deflection "
@@ -330,6 +350,7 @@ def _maxima_section(run: Any, summary: dict[str, Any], assessed: dict[str, Any])
     scenario = run.scenario
     settings = assessed["quasi_static_settings"]
     imported = "imported_modes" in summary["metadata"]
+    paper_column = _has_paper(summary)
     lines = [
         "## Maxima, quasi-static design and dynamic amplification",
         "",
@@ -344,16 +365,19 @@ def _maxima_section(run: Any, summary: dict[str, Any], assessed: dict[str, Any])
         "coefficient|, the self weight kept out of the ratio (n/a where the static train load "
         "gives none, as for the lateral quantities).",
         "",
-        "| result | dynamic | at train position | paper | quasi-static | amplification |",
-        "|---|---|---|---|---|---|",
+        "| result | dynamic | at train position | "
+        + ("paper | " if paper_column else "")
+        + "quasi-static | amplification |",
+        "|---|---|---|---|---|" + ("---|" if paper_column else ""),
     ]
     for row in summary["table4"]:
         name, unit = row["result"], row["unit"]
         quasi = assessed["quasi_static"][name]
         amplification = assessed["amplification"][name]
+        paper = f"{display(row.get('paper'), unit)} | " if paper_column else ""
         lines.append(
             f"| {name} | {display(row['value'], unit)} | {row['train_position_m']:.1f} m | "
-            f"{display(row.get('paper'), unit)} | {display(quasi['value'], unit)} at "
+            f"{paper}{display(quasi['value'], unit)} at "
             f"{quasi['first_car_position_m']:.1f} m | "
             f"{'n/a' if amplification is None else f'{amplification:.3f}'} |"
         )
@@ -533,13 +557,23 @@ def _hslm_lines(hslm: dict[str, Any] | None) -> list[str]:
     return [f"Trains: {hslm['reason']} ({hslm['clause']}); {covered}.", ""]
 
 
-def check_report(summary: dict[str, Any]) -> str:
-    """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
-    (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
+def _damping_text(summary: dict[str, Any]) -> str:
+    """The check's damping and where it comes from (a summary written before the source was
+    recorded: the ratio alone)."""
+    damping = summary.get("damping")
+    if not damping:
+        return f"{100 * summary['damping_ratio']:.3g} %"
+    aside = damping.get("file_ratio_set_aside")
+    note = f"; the bridge file's own {100 * damping['file_ratio']:.3g} % set aside" if aside else ""
+    return f"{damping['text']}{note}"
+
+
+def _check_head(summary: dict[str, Any]) -> list[str]:
+    """The check's speeds, frequencies, damping, Figure 6.9's answer and the governing rows."""
     acceleration = summary["deck_acceleration"]
     deflection = summary["midspan_deflection"]
     verdict = "passes" if acceleration["passes"] else "**fails**"
-    lines = [
+    return [
         f"# EN 1991-2 dynamic check: {summary['bridge']}",
         "",
         f"Line speed {summary['line_speed_kmh']:g} km/h; speeds from 40 m/s (144 km/h) to "
@@ -548,7 +582,7 @@ def check_report(summary: dict[str, Any]) -> str:
         "frequency n0 = "
         f"{summary['first_frequency_hz']:.4g} Hz; modes counted to "
         f"{summary['counting_frequency_hz']:.4g} Hz (EN 1990 A2.4.4.2.1); damping "
-        f"{100 * summary['damping_ratio']:.3g} % (EN 1991-2 Table 6.6, eq. 6.13).",
+        f"{_damping_text(summary)}.",
         "",
         f"Is a dynamic analysis required? {summary['dynamic_analysis_reason']}.",
         "",
@@ -560,6 +594,12 @@ def check_report(summary: dict[str, Any]) -> str:
         f"{acceleration['limit_m_s2']:g} m/s^2 | {verdict} |",
         f"| mid-span deflection | - | {deflection['train']} | {deflection['speed_kmh']:.1f} | "
         f"{1e3 * deflection['max_m']:.2f} mm | - | - |",
+    ]
+
+
+def _check_trains(summary: dict[str, Any]) -> list[str]:
+    """Each train's maxima and its dynamic enhancement against Phi_2 and Phi_3."""
+    lines = [
         "",
         f"Dynamic enhancement of the mid-span deflection, 1 + phi'dyn (EN 1991-2 6.4.6.5), "
         f"against Phi2 = {summary['phi2']:.3f} and Phi3 = {summary['phi3']:.3f} (6.4.5.2):",
@@ -576,64 +616,171 @@ def check_report(summary: dict[str, Any]) -> str:
             f"{1e3 * row['static_displacement_m']:.2f} | {1 + row['phi_dynamic']:.3f} | "
             f"{'yes' if row['exceeds_phi2'] else 'no'} | {row['design_enhancement']:.3f} |"
         )
-    lines += [
+    return [
+        *lines,
         "",
         f"phi''/2 = {summary['irregularity_allowance']:.4f}: the track irregularities' allowance "
         f"of {summary['design_enhancement_clause']} (Annex C, alpha = 1 above 22 m/s); the "
         "design effect is the larger of (1 + phi'dyn + phi''/2) times the train's static effect "
         "and Phi times Load Model 71's.",
     ]
-    lm71 = summary.get("lm71")
-    if lm71:
-        deflection, twist, lateral = lm71["deflection"], lm71["twist"], lm71["lateral_frequency"]
 
-        def mark(passes: bool | None) -> str:
-            return "n/a" if passes is None else ("passes" if passes else "**fails**")
 
-        spans = ", ".join(f"{1e3 * d:.2f}" for d in deflection["max_m"])
-        limits = ", ".join(f"{1e3 * d:.1f}" for d in deflection["limit_m"])
-        first = lateral["first_hz"]
-        lines += [
-            "",
-            f"Static checks under Load Model 71 x alpha x Phi (alpha = {lm71['alpha']:g}, Phi = "
-            f"{', '.join(f'{p:.3f}' for p in lm71['phi'])}, {lm71['maintenance']} maintenance; "
-            f"influence lines from {lm71['method']}):",
-            "",
-            "| check | clause | value | limit | result |",
-            "|---|---|---:|---:|---|",
-            f"| deflection at each span's middle | {deflection['clause']} | {spans} mm | "
-            f"{limits} mm | {mark(deflection['passes'])} |",
-            f"| deck twist over 3 m | {twist['clause']} | {twist['max_mm_per_3m']:.3f} mm | "
-            f"{twist['limit_mm_per_3m']:g} mm | {mark(twist['passes'])} |",
-            f"| first lateral frequency | {lateral['clause']} | "
-            f"{'n/a' if first is None else f'{first:.3g} Hz'} | {lateral['limit_hz']:g} Hz | "
-            f"{mark(lateral['passes'])} |",
-        ]
-    vehicles = summary.get("vehicle_trains") or {}
-    if vehicles:
-        lines += [
-            "",
-            "Trains of vehicle models, run with their dynamics and coupled to the deck (smooth "
-            "rails), and the passenger comfort (EN 1990 A2.4.4.3) up to the line speed:",
-            "",
-            "| train | max deck acceleration [m/s^2] | at [km/h] | max deflection [mm] | "
-            "max carbody acceleration [m/s^2] | at [km/h] | limit | comfort |",
-            "|---|---:|---:|---:|---:|---:|---:|---|",
-        ]
-        for name, row in vehicles.items():
-            comfort = row["comfort"]
-            value, at = comfort["max_carbody_acceleration_m_s2"], comfort["speed_kmh"]
-            if comfort["passes"] is None:
-                verdict = "n/a"
-            else:
-                verdict = "passes" if comfort["passes"] else "**fails**"
-            carbody = "n/a" if value is None else f"{value:.3f}"
-            speed = "-" if at is None else f"{at:.1f}"
-            lines.append(
-                f"| {name} | {row['max_acceleration_m_s2']:.3f} | "
-                f"{row['speed_at_max_acceleration_kmh']:.1f} | "
-                f"{1e3 * row['max_displacement_m']:.2f} | {carbody} | {speed} | "
-                f"{comfort['limit_m_s2']:g} ({comfort['level']}) | {verdict} |"
-            )
-    lines += ["", "![acceleration and deflection against speed](check.png)", ""]
+def _mark(passes: bool | None) -> str:
+    return "n/a" if passes is None else ("passes" if passes else "**fails**")
+
+
+def _check_lm71(lm71: dict[str, Any] | None) -> list[str]:
+    """The static checks under LM71 x alpha x Phi (none in a summary written before them)."""
+    if not lm71:
+        return []
+    deflection, twist, lateral = lm71["deflection"], lm71["twist"], lm71["lateral_frequency"]
+    spans = ", ".join(f"{1e3 * d:.2f}" for d in deflection["max_m"])
+    limits = ", ".join(f"{1e3 * d:.1f}" for d in deflection["limit_m"])
+    first = lateral["first_hz"]
+    return [
+        "",
+        f"Static checks under Load Model 71 x alpha x Phi (alpha = {lm71['alpha']:g}, Phi = "
+        f"{', '.join(f'{p:.3f}' for p in lm71['phi'])}, {lm71['maintenance']} maintenance; "
+        f"influence lines from {lm71['method']}):",
+        "",
+        "| check | clause | value | limit | result |",
+        "|---|---|---:|---:|---|",
+        f"| deflection at each span's middle | {deflection['clause']} | {spans} mm | "
+        f"{limits} mm | {_mark(deflection['passes'])} |",
+        f"| deck twist over 3 m | {twist['clause']} | {twist['max_mm_per_3m']:.3f} mm | "
+        f"{twist['limit_mm_per_3m']:g} mm | {_mark(twist['passes'])} |",
+        f"| first lateral frequency | {lateral['clause']} | "
+        f"{'n/a' if first is None else f'{first:.3g} Hz'} | {lateral['limit_hz']:g} Hz | "
+        f"{_mark(lateral['passes'])} |",
+    ]
+
+
+def _check_vehicles(vehicles: dict[str, Any]) -> list[str]:
+    """The trains of vehicle models and the passenger comfort (none without them)."""
+    if not vehicles:
+        return []
+    lines = [
+        "",
+        "Trains of vehicle models, run with their dynamics and coupled to the deck (smooth "
+        "rails), and the passenger comfort (EN 1990 A2.4.4.3) up to the line speed:",
+        "",
+        "| train | max deck acceleration [m/s^2] | at [km/h] | max deflection [mm] | "
+        "max carbody acceleration [m/s^2] | at [km/h] | limit | comfort |",
+        "|---|---:|---:|---:|---:|---:|---:|---|",
+    ]
+    for name, row in vehicles.items():
+        comfort = row["comfort"]
+        value, at = comfort["max_carbody_acceleration_m_s2"], comfort["speed_kmh"]
+        carbody = "n/a" if value is None else f"{value:.3f}"
+        speed = "-" if at is None else f"{at:.1f}"
+        lines.append(
+            f"| {name} | {row['max_acceleration_m_s2']:.3f} | "
+            f"{row['speed_at_max_acceleration_kmh']:.1f} | "
+            f"{1e3 * row['max_displacement_m']:.2f} | {carbody} | {speed} | "
+            f"{comfort['limit_m_s2']:g} ({comfort['level']}) | {_mark(comfort['passes'])} |"
+        )
+    return lines
+
+
+def check_report(summary: dict[str, Any]) -> str:
+    """The Markdown report of an EN 1991-2 check (``check.md``), from its summary
+    (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`): formatting only."""
+    lines = [
+        *_check_head(summary),
+        *_check_trains(summary),
+        *_check_lm71(summary.get("lm71")),
+        *_check_vehicles(summary.get("vehicle_trains") or {}),
+        "",
+        "![acceleration and deflection against speed](check.png)",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+CHECK_FILES = ("check.md", "check.json", "check.png")
+"""The files of an EN 1991-2 check's folder, beside its trains' store."""
+
+CHECK_STORE = "trains"
+"""The subfolder of a check's folder holding each finished train's sweep (the study store): a
+check interrupted resumes with the trains it finished, and a rerun with the same inputs reads
+them."""
+
+
+def write_check(check: Any, folder: str | Path) -> dict[str, Any]:
+    """Write the folder of an EN 1991-2 check, the same files as ``railbridge check``.
+
+    ``check.md`` (:func:`check_report`), ``check.json`` (the check's summary), ``check.png``
+    (:func:`railbridge.output.study_figures.plot_bridge_check`) and ``trains/``, the trains'
+    store, which a rerun of the check with ``store=folder / "trains"`` reads.
+
+    Parameters
+    ----------
+    check : BridgeCheck
+        From :func:`railbridge.codes.dynamic_check.check_bridge`.
+    folder : str or Path
+        The folder, written whole (a hidden sibling renamed onto it at the end,
+        :func:`railbridge.io.atomic_folder`), replacing what was there; a failure leaves it as
+        it was. Its ``trains/`` is kept if there (``check_bridge(..., store=folder /
+        "trains")``, as the command runs it: with the records of earlier checks), else written
+        from the check (:meth:`~railbridge.codes.dynamic_check.BridgeCheck.write_store`).
+
+    Returns
+    -------
+    dict
+        The check's summary (what ``check.json`` holds).
+    """
+    from .study_figures import plot_bridge_check
+
+    folder = Path(folder)
+    summary = check.summary()
+    kept = folder / CHECK_STORE
+    with atomic_folder(folder) as partial:
+        plot_bridge_check(check, partial / "check.png")
+        write_json(partial / "check.json", summary)
+        write_text(partial / "check.md", check_report(summary))
+        if kept.is_dir():
+            # last: the trains' store goes with the new folder
+            os.replace(kept, partial / CHECK_STORE)
+        else:
+            check.write_store(partial / CHECK_STORE)
+    return summary
+
+
+def format_check(summary: dict[str, Any]) -> str:
+    """Plain-text summary of an EN 1991-2 check (what ``railbridge check`` prints), from its
+    summary (:meth:`railbridge.codes.dynamic_check.BridgeCheck.summary`)."""
+    acceleration = summary["deck_acceleration"]
+    lines = [
+        f"dynamic analysis: {summary['dynamic_analysis_reason']}",
+        f"damping: {_damping_text(summary)}",
+        f"deck acceleration: max {acceleration['max_m_s2']:.3f} m/s^2 ({acceleration['train']} "
+        f"at {acceleration['speed_kmh']:.1f} km/h), limit {acceleration['limit_m_s2']:g} m/s^2: "
+        f"{'passes' if acceleration['passes'] else 'FAILS'} ({acceleration['clause']})",
+    ]
+    for name, row in summary["trains"].items():
+        lines.append(
+            f"  {name:<9} a max {row['max_acceleration_m_s2']:7.3f} m/s^2 at "
+            f"{row['speed_at_max_acceleration_kmh']:6.1f} km/h; phi'dyn "
+            f"{row['phi_dynamic']:.3f} (1 + phi'dyn {'>' if row['exceeds_phi2'] else '<='} "
+            f"Phi2 = {summary['phi2']:.3f})"
+        )
+    lm71 = summary["lm71"]
+    deflection, twist = lm71["deflection"], lm71["twist"]
+    lines.append(
+        f"LM71 x {lm71['alpha']:g} x Phi: deflection "
+        f"{'passes' if deflection['passes'] else 'FAILS'}"
+        f" (max {1e3 * max(deflection['max_m']):.2f} mm), twist {twist['max_mm_per_3m']:.3f} "
+        f"mm/3 m (limit {twist['limit_mm_per_3m']:g}): {'passes' if twist['passes'] else 'FAILS'}"
+    )
+    for name, row in summary["vehicle_trains"].items():
+        comfort = row["comfort"]
+        carbody = comfort["max_carbody_acceleration_m_s2"]
+        verdict = {None: "n/a", True: "passes", False: "FAILS"}[comfort["passes"]]
+        lines.append(
+            f"  {name} (vehicle dynamics, coupled): a max {row['max_acceleration_m_s2']:.3f} "
+            f"m/s^2 at {row['speed_at_max_acceleration_kmh']:.1f} km/h; carbody "
+            f"{'n/a' if carbody is None else f'{carbody:.3f}'} m/s^2, {comfort['level']} "
+            f"<= {comfort['limit_m_s2']:g}: {verdict}"
+        )
     return "\n".join(lines)
