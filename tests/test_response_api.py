@@ -27,7 +27,7 @@ from railbridge.loads.moving_loads import MovingLoads
 from railbridge.quantities import ALL_HISTORIES, TABLE4
 from railbridge.scenario import load_scenario
 from railbridge.signals import low_pass
-from railbridge.verification import MODAL_TOLERANCE
+from railbridge.verification.second_methods import MODAL_TOLERANCE
 
 IMPORTED_TOLERANCE = 0.005
 """The beam's 40 modes as a modes file against the FE beam, the mid-span deflection's train part
