@@ -473,18 +473,13 @@ def _solve_bridge(deck: _Deck, moving: MovingLoads) -> DeckResponse:
 
 def span_deflections(
     bridge: Bridge | ImportedBridge,
-    beam: BeamModel | None,
     response: DeckResponse,
     *,
     single: bool = False,
 ) -> list[tuple[np.ndarray, float]] | None:
     """For a deck of several spans: each span's middle's vertical deflection, the train's part
     (less its value at the first step, when the train is off the deck), with the span's length
-    [m]; None for one span (its mid-span history is Table 4's) unless ``single``.
-
-    ``beam`` is not read (the response reads its own deck); it stays for the callers that give
-    it.
-    """
+    [m]; None for one span (its mid-span history is Table 4's) unless ``single``."""
     supports = bridge.geometry.support_positions
     if len(supports) < 3 and not single:
         return None
@@ -983,7 +978,7 @@ def _assessed(scenario: Scenario, deck: _Deck, passed: _Passed, note: _Notes) ->
         passage.result.histories,
         deck_acceleration=passage.deck_acceleration,
         carbody_acceleration=carbody,
-        span_deflections=span_deflections(deck.bridge, deck.beam, passage.response),
+        span_deflections=span_deflections(deck.bridge, passage.response),
     )
     note("assessment done", timed=True)
     car_modes = vehicle_modes(

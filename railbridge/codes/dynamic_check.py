@@ -464,7 +464,7 @@ def vehicle_train_sweep(
         case = _vehicle_scenario(bridge, train, float(speed), damping, comfort)
         run = run_scenario(case, envelopes=False)
         accelerations.append(run.passage.deck_acceleration.peak)
-        spans = span_deflections(case.bridge, run.beam, run.response, single=True)
+        spans = span_deflections(case.bridge, run.response, single=True)
         displacements.append([float(np.max(-history)) for history, _ in spans])
         value = run.carbody_acceleration
         carbody.append(math.nan if value is None else float(value))

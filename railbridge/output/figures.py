@@ -105,8 +105,8 @@ label beside tick labels of six characters ("-24000")."""
 
 def panel_label(name: str, unit: str | None = None, width: int = PANEL_LABEL_WIDTH) -> str:
     """A y label wrapped to lines of at most ``width`` characters, the unit in brackets on a
-    line of its own: ``"horizontal bending\nmoment midspan\n[kN m]"`` (a long label on one
-    line runs out of its panel, up and down into its neighbours)."""
+    line of its own (a long label on one line runs out of its panel, up and down into its
+    neighbours)."""
     lines = textwrap.wrap(name, width) or [name]
     return "\n".join([*lines, *([f"[{unit}]"] if unit is not None else [])])
 
