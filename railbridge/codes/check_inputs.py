@@ -1,10 +1,12 @@
 """The inputs of the EN 1991-2 dynamic check: its options, its damping and where it comes from.
 
 Everything here is checked before the check does any work
-(:func:`railbridge.codes.dynamic_check.check_bridge`): the options (:class:`CheckOptions`), the
-line speed in m/s (:func:`check_line_speed`, which refuses a value that looks like km/h), and
-the damping ratio with its source (:func:`check_damping_ratio`: EN 1991-2 Table 6.6 with
-Figure 6.15's additional damping, a number given, or the bridge file's own ratio).
+(:func:`railbridge.codes.dynamic_check.check_bridge`):
+
+- the options (:class:`CheckOptions`);
+- the line speed in m/s (:func:`check_line_speed`, which refuses a value that looks like km/h);
+- the damping ratio with its source (:func:`check_damping_ratio`): EN 1991-2 Table 6.6 with
+  Figure 6.15's additional damping, a number given, or the bridge file's own ratio.
 """
 
 from __future__ import annotations

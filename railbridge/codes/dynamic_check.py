@@ -1,22 +1,21 @@
 """The EN 1991-2 dynamic check of a bridge: every HSLM-A train over the speed range.
 
-EN 1991-2:2003, 6.4.6: the moving-force model of each train (:mod:`railbridge.loads.axle_trains`)
+EN 1991-2:2003, 6.4.6. The moving-force model of each train (:mod:`railbridge.loads.axle_trains`)
 crosses the deck's modal model (:func:`railbridge.bridge.modal_passage.solve_modal_passage`,
-modes to 700 Hz with the static correction) at every speed from 40 m/s to 1.2 x the line speed
-(:func:`railbridge.codes.en1991.en1991_speed_range`, refined around the resonant speeds n_0 D / i);
-the deck's peak vertical acceleration over the span, of the modes up to max(30 Hz, 1.5 n_0,
-n_3) (EN 1990 A2.4.4.2.1: the modes counted, not a filter), is checked against 3.5 or 5 m/s^2; the
+modes to 700 Hz with the static correction). The speeds run from 40 m/s to 1.2 x the line speed,
+refined around the resonant speeds n_0 D / i (:func:`railbridge.codes.en1991.en1991_speed_range`).
+The deck's peak vertical acceleration over the span, of the modes up to max(30 Hz, 1.5 n_0, n_3),
+is checked against 3.5 or 5 m/s^2 (EN 1990 A2.4.4.2.1: the modes counted, not a filter). The
 mid-span deflection's dynamic enhancement phi'_dyn = max |y_dyn| / max |y_stat| - 1 (6.4.6.5)
 is set beside Phi_2 and Phi_3.
 
-Damping: by default the lower limit of Table 6.6 for the bridge type and span plus the additional
-damping of eq. (6.13), Figure 6.15, below 30 m (no vehicle-bridge interaction is modelled); or a
-ratio given, or the bridge file's own (:mod:`railbridge.codes.check_inputs`, which says which and
-warns when the file's is set aside); applied as Rayleigh damping with that ratio at the first
-bending frequency and at the counting frequency max(30 Hz, 1.5 n_0, n_3) (below it between them,
-above it outside: the usual choice when a constant modal ratio is prescribed; railbridge's modal
-and FE models both take Rayleigh damping), on imported modes to every mode. The self weight is
-left out (the check is on the traffic's dynamic part).
+Damping, by default: the lower limit of Table 6.6 for the bridge type and span, plus the additional
+damping of eq. (6.13), Figure 6.15, below 30 m (no vehicle-bridge interaction is modelled). A ratio
+given, or the bridge file's own, replaces it; :mod:`railbridge.codes.check_inputs` says which, and
+warns when the file's is set aside. The ratio is applied as Rayleigh damping at the first bending
+frequency and at the counting frequency max(30 Hz, 1.5 n_0, n_3): below it between them, above it
+outside, the usual choice when a constant modal ratio is prescribed. On imported modes it applies to
+every mode. The self weight is left out: the check is on the traffic's dynamic part.
 """
 
 from __future__ import annotations
@@ -69,10 +68,10 @@ __all__ = [
 ]
 
 STEPS_PER_PERIOD = 60
-"""Steps per period of the counting frequency max(30 Hz, 1.5 n_0, n_3) [-]: a peak read on the
-step grid at most 1 - cos(pi / 60) = 0.14 % low, Newmark's period error (w h)^2 / 12 = 0.09 %
-(with the chain's 20 the peak deck acceleration was up to 2.8 % from the closed-form modes'
-at 80 m/s on the paper's span, with 40 up to 0.6 %)."""
+"""Steps per period of the counting frequency max(30 Hz, 1.5 n_0, n_3) [-]. A peak read on the
+step grid is then at most 1 - cos(pi / 60) = 0.14 % low; Newmark's period error (w h)^2 / 12 is
+0.09 %. With the chain's 20 the peak deck acceleration was up to 2.8 % from the closed-form
+modes' at 80 m/s on the paper's span, with 40 up to 0.6 %."""
 TIME_AFTER = 0.5
 """How long the free vibration is followed after the last axle leaves [s]."""
 COUNTING_TOLERANCE = 1e-6
@@ -80,11 +79,11 @@ COUNTING_TOLERANCE = 1e-6
 frequency is often a mode's own (n_3), and two eigen-solutions of the same beam (10 and 40
 modes) differ by a few 1e-9 (a tolerance of 1e-9 dropped the mode from one of them)."""
 RESONANCE_ORDERS = (1, 2, 3, 4)
+"""The orders i of the resonant speeds n_0 D / i refined in the speed range."""
 FAMILIES = ("vertical bending",)
 """The modes the check steps: the vertical bending ones (the deck axis's vertical motion of a
 straight beam; torsion and lateral bending enter its static correction, and give no vertical
 motion of the axis)."""
-"""The orders i of the resonant speeds n_0 D / i refined in the speed range."""
 
 
 @dataclass(frozen=True)
@@ -333,10 +332,11 @@ def train_sweep(task: tuple[Any, ...]) -> TrainSweep:
 
 @dataclass(frozen=True)
 class VehicleTrainSweep:
-    """A train of vehicle models (their dynamics) over the check's speeds, on smooth rails: the
-    whole scenario chain at each speed (:func:`railbridge.analysis.run_scenario`), the cars
-    riding on the deflecting deck (the coupled interaction: on smooth rails and a rigid deck a
-    car would feel nothing), the modal bridge with the check's damping.
+    """A train of vehicle models, with their dynamics, over the check's speeds on smooth rails.
+
+    Each speed is the whole scenario chain (:func:`railbridge.analysis.run_scenario`) on the modal
+    bridge with the check's damping. The cars ride on the deflecting deck, coupled to it: on
+    smooth rails and a rigid deck a car would feel nothing.
 
     Parameters
     ----------
@@ -448,11 +448,12 @@ def vehicle_train_sweep(
     comfort: str = "very good",
     progress: Callable[[str], None] | None = None,
 ) -> VehicleTrainSweep:
-    """A train of vehicle models over ``speeds`` [m/s] on the bridge, smooth rails, the check's
-    damping (our beam: Rayleigh at n0 and the counting frequency with ``damping_ratio``, as
-    the HSLM sweeps; imported modes: ``damping_ratio`` on every mode), the modal bridge, the cars
-    coupled to it (the linear reading of gravity); one scenario a speed
-    (:class:`VehicleTrainSweep`)."""
+    """A train of vehicle models over ``speeds`` [m/s] on the modal bridge, one scenario a speed.
+
+    Smooth rails, the cars coupled to the bridge (the linear reading of gravity), the check's
+    damping: on our beam Rayleigh at n0 and the counting frequency with ``damping_ratio``, as the
+    HSLM sweeps; on imported modes ``damping_ratio`` on every mode. Returns a
+    :class:`VehicleTrainSweep`."""
     from ..analysis import run_scenario, span_deflections
     from .en1990 import en1990_comfort_levels
 
@@ -509,13 +510,14 @@ def _sweep_of(
 
 def imported_train_sweep(task: tuple[Any, ...]) -> TrainSweep:
     """:func:`train_sweep` on a deck of imported modes: ``task`` as there with the modes in
-    place of the beam and each mode's damping ratio in place of Rayleigh's. The axle forces'
-    generalised forces on the file's shapes, Newmark's exact recurrence per mode
-    (:func:`railbridge.bridge.imported_passage.solve_imported_passage`), the deck's
-    acceleration at the file's stations of the modes up to the counting frequency (a
-    truncation, as for our beam), the deflection at each span's middle, both on the file's
-    line (the deck's axis, as our beam's check reads its nodes); the static deflection of the
-    same modes (q_j = Q_j / K_j)."""
+    place of the beam and each mode's damping ratio in place of Rayleigh's.
+
+    The axle forces' generalised forces on the file's shapes are stepped by Newmark's exact
+    recurrence per mode (:func:`railbridge.bridge.imported_passage.solve_imported_passage`). The
+    deck's acceleration at the file's stations counts the modes up to the counting frequency, a
+    truncation as for our beam. It and the deflection at each span's middle are read on the
+    file's line, the deck's axis, as our beam's check reads its nodes. The static deflection is
+    that of the same modes (q_j = Q_j / K_j)."""
     modes, train, speeds, ratios, counting, eccentricity, resonant, middles = task
     step = 1.0 / (STEPS_PER_PERIOD * counting)
     length = modes.span_length
@@ -577,10 +579,12 @@ def _vehicle_task(task: tuple[Any, ...]) -> VehicleTrainSweep:
 
 
 def sweep_key(bridge: Bridge | ImportedBridge, task: tuple[Any, ...]) -> str:
-    """The SHA-256 key of one train's sweep in the study store: everything that enters it (the
-    bridge's parameters without its description, the train's axles, the speeds, damping,
-    counting frequency, eccentricity, the spans' middles, the check's stepping; for a train of
-    vehicles its parameters, the comfort level and the line speed) and the package versions."""
+    """The SHA-256 key of one train's sweep in the study store, of everything that enters it.
+
+    That is the bridge's parameters without its description, the train's axles, the speeds,
+    damping, counting frequency, eccentricity, the spans' middles, the check's stepping and the
+    package versions; for a train of vehicles also its parameters, the comfort level and the
+    line speed."""
     if task[0] == VEHICLES:
         _, _, train, speeds, ratio, first, counting, line, comfort = task
         document = {
@@ -674,11 +678,12 @@ def _sweeps(
     progress: Callable[[str], None] | None,
     store: ScenarioStore | None,
 ) -> list[TrainSweep | VehicleTrainSweep]:
-    """Each task's train sweep (an axle train's or a vehicle train's), in the tasks' order: from
-    the store where it holds it, else here or on the study's local pool (spawned workers with
-    one BLAS thread each: forked ones with the default two ran each train at half speed on this
-    2-core machine, slower than one process), each stored as it finishes (an interrupted check
-    resumes with the trains it finished); ``keys`` each task's :func:`sweep_key`."""
+    """Each task's train sweep (an axle train's or a vehicle train's), in the tasks' order.
+
+    A sweep the store holds is read; the others run here or on the study's local pool, spawned
+    workers with one BLAS thread each (forked ones with the default threads were slower than one
+    process). Each is stored as it finishes, so an interrupted check resumes with the trains it
+    finished. ``keys`` holds each task's :func:`sweep_key`."""
     done: dict[int, TrainSweep | VehicleTrainSweep] = {}
 
     def finished(index: int, sweep: TrainSweep | VehicleTrainSweep, cached: bool = False) -> None:
@@ -796,10 +801,12 @@ def _bridge_check(
     every: list[TrainSweep | VehicleTrainSweep],
     keys: list[str],
 ) -> BridgeCheck:
-    """The check's result from its sweeps and their store keys: Figure 6.9's answer, Phi_2
-    and Phi_3 (6.4.5.2) and phi''/2 at the determinant length (Table 6.2, 5.1 and 5.2; a chain
-    of simply supported decks: its longest deck's span, the smallest Phi, the comparison with
-    1 + phi'_dyn on the safe side), the acceleration limit of EN 1990 A2.4.4.2.1."""
+    """The check's result from its sweeps and their store keys.
+
+    It adds Figure 6.9's answer, the acceleration limit of EN 1990 A2.4.4.2.1, and Phi_2, Phi_3
+    (6.4.5.2) and phi''/2 at the determinant length (Table 6.2, 5.1 and 5.2). For a chain of
+    simply supported decks that length is its longest deck's span: the smallest Phi, so the
+    comparison with 1 + phi'_dyn is on the safe side."""
     _, _, first, counting = deck
     swept = list(zip(keys, every, strict=True))
     axle = [(key, sweep) for key, sweep in swept if isinstance(sweep, TrainSweep)]

@@ -3,8 +3,8 @@
 The limits (deck acceleration A2.4.4.2.1, deflection A2.4.4.2.3, passenger comfort A2.4.4.3, the
 frequency up to which deck accelerations are counted) and the checks that judge a dynamic result
 against them. Each check returns a :class:`CheckResult`: the value, the limit, whether it passes
-and the clause. :func:`design_checks` makes every check of a run from its peaks; a check that
-cannot apply (no vehicle body has the role ``"carbody"``, so there is no passenger to be
+and the clause. Every check of a run is made from its peaks by :func:`design_checks`. A check
+that cannot apply (no vehicle body has the role ``"carbody"``, so there is no passenger to be
 comfortable) is returned as not applicable, with the reason.
 
 The deflection limit L / 600 is stated for Load Model 71 times Phi; applied to a real train's
@@ -107,13 +107,24 @@ EN1990_FIRST_MODE_FACTOR = 1.5
 
 
 def en1990_acceleration_frequency(vertical_bending_frequencies: np.ndarray) -> float:
-    """EN 1990 A2.4.4.2.1(4): the highest frequency to count in the deck's acceleration,
-    max(30 Hz, 1.5 f_1, f_3), f_i the deck's vertical bending frequencies [Hz].
+    """EN 1990 A2.4.4.2.1(4): the highest frequency to count in the deck's acceleration [Hz].
+
+    max(30 Hz, 1.5 f_1, f_3), f_i the deck's vertical bending frequencies.
 
     Parameters
     ----------
     vertical_bending_frequencies : numpy.ndarray
-        The deck's vertical bending frequencies, ascending [Hz] (at least the first).
+        The deck's vertical bending frequencies, ascending [Hz], > 0 (at least the first).
+
+    Returns
+    -------
+    float
+        The counting frequency [Hz].
+
+    Raises
+    ------
+    ParameterError
+        For no frequency or one that is not positive.
     """
     values = np.asarray(vertical_bending_frequencies, dtype=float)
     if values.size < 1 or not np.all(values > 0):

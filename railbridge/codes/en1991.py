@@ -1,10 +1,14 @@
 """EN 1991-2:2003, section 6.4 and Annex C: the dynamic factors of railway bridges.
 
-Phi_2 and Phi_3 (6.4.5.2) with the determinant length (Table 6.2); the real-train factor of
-Annex C; the dynamic increment of a dynamic analysis (6.4.6.5); the frequency limits of
-Figure 6.10; the damping of Table 6.6 with the additional damping of Figure 6.15; the speed range
-and the HSLM set of 6.4.6. Pure functions, SI units; each docstring names its clause and the range
-where it holds, and an argument outside it raises :class:`~railbridge.errors.ParameterError`.
+- Phi_2 and Phi_3 (6.4.5.2) with the determinant length (Table 6.2);
+- the real-train factor of Annex C;
+- the dynamic increment of a dynamic analysis (6.4.6.5);
+- the frequency limits of Figure 6.10;
+- the damping of Table 6.6 with the additional damping of Figure 6.15;
+- the speed range and the HSLM set of 6.4.6.
+
+Pure functions, SI units. Each docstring names its clause and the range where it holds; an
+argument outside it raises :class:`~railbridge.errors.ParameterError`.
 """
 
 from __future__ import annotations
@@ -81,8 +85,7 @@ EN1991_CONTINUOUS_FACTOR_MANY = 1.5
 
 
 def en1991_determinant_length(spans: tuple[float, ...] | list[float]) -> float:
-    """EN 1991-2, 6.4.5.3, Table 6.2, cases 5.1 and 5.2: the determinant length L_Phi of a main
-    girder [m].
+    """EN 1991-2, 6.4.5.3, Table 6.2, cases 5.1 and 5.2: the determinant length L_Phi [m].
 
     One span (simply supported): its length. A beam continuous over n spans: k L_m, L_m the mean
     span, k = 1.2, 1.3, 1.4 for n = 2, 3, 4 and 1.5 for n >= 5, and at least the longest span.
@@ -90,7 +93,12 @@ def en1991_determinant_length(spans: tuple[float, ...] | list[float]) -> float:
     Parameters
     ----------
     spans : sequence of float
-        The spans from the start [m].
+        The spans from the start [m], each > 0; at least one.
+
+    Returns
+    -------
+    float
+        L_Phi [m].
     """
     lengths = [number("spans", length, "m", "positive") for length in spans]
     if not lengths:
@@ -207,10 +215,14 @@ def en1991_real_train_phi(
 ) -> RealTrainFactor:
     """EN 1991-2 Annex C: dynamic factor 1 + phi of a real train.
 
-    K = v / (2 L_Phi n_0); phi' = K / (1 - K + K^4) for K < 0.76, 1.325 for K >= 0.76;
-    phi'' = (alpha / 100) [56 exp(-(L_Phi / 10)^2) + 50 (L_Phi n_0 / 80 - 1) exp(-(L_Phi / 20)^2)]
-    >= 0, alpha = v / 22 for v <= 22 m/s, else 1; 1 + phi = 1 + phi' + phi''/2 for carefully
-    maintained track, 1 + phi' + phi'' for standard maintenance. Holds for 0 < v <= 200 km/h.
+    - K = v / (2 L_Phi n_0);
+    - phi' = K / (1 - K + K^4) for K < 0.76, 1.325 for K >= 0.76;
+    - phi'' = (alpha / 100) [56 exp(-(L_Phi / 10)^2) + 50 (L_Phi n_0 / 80 - 1)
+      exp(-(L_Phi / 20)^2)] >= 0, alpha = v / 22 for v <= 22 m/s, else 1;
+    - 1 + phi = 1 + phi' + phi''/2 for carefully maintained track, 1 + phi' + phi'' for
+      standard maintenance.
+
+    Holds for 0 < v <= 200 km/h.
 
     Parameters
     ----------
@@ -277,20 +289,24 @@ def en1991_annex_c_phi2(speed: float, determinant_length: float, first_frequency
 def en1991_dynamic_irregularity_allowance(
     determinant_length: float, first_frequency: float
 ) -> float:
-    """EN 1991-2, 6.4.6.5(3), eq. (6.14): the allowance phi''/2 for the track's irregularities
-    added to 1 + phi'_dyn of a dynamic analysis, (1 + phi'_dyn + phi''/2) times the HSLM or real
-    train's static effect, on a carefully maintained track.
+    """EN 1991-2, 6.4.6.5(3), eq. (6.14): the allowance phi''/2 for the track's irregularities.
 
-    phi'' of Annex C, eq. (C.3), with alpha = 1: the analysis' speeds are all above 22 m/s (from
-    40 m/s), where alpha = min(v / 22, 1) is 1, so phi'' does not depend on the speed (unlike
-    phi' of Annex C, which holds up to 200 km/h only).
+    A dynamic analysis's design effect on a carefully maintained track is (1 + phi'_dyn +
+    phi''/2) times the HSLM or real train's static effect. phi'' is that of Annex C, eq. (C.3),
+    with alpha = 1: the analysis' speeds are all from 40 m/s, where alpha = min(v / 22, 1) is 1.
+    So phi'' does not depend on the speed, unlike phi' of Annex C, which holds up to 200 km/h.
 
     Parameters
     ----------
     determinant_length : float
-        L_Phi [m].
+        L_Phi [m], > 0.
     first_frequency : float
-        n_0 [Hz].
+        n_0 [Hz], > 0.
+
+    Returns
+    -------
+    float
+        phi'' / 2 [-].
     """
     length = number("determinant_length", determinant_length, "m", "positive")
     frequency = number("first_frequency", first_frequency, "Hz", "positive")
@@ -390,20 +406,26 @@ BRIDGE_TYPES = tuple(EN1991_DAMPING)
 
 
 def en1991_damping(bridge_type: str, span_length: float) -> float:
-    """EN 1991-2:2003, 6.4.6.3.1, Table 6.6: the lower limit of the damping ratio zeta for the
-    dynamic analysis, by bridge type and span [-] (a fraction: 0.01 is 1 %).
+    """EN 1991-2:2003, 6.4.6.3.1, Table 6.6: lower limit of the damping ratio zeta [-].
+
+    By bridge type and span, as a fraction (0.01 is 1 %).
 
     Steel and composite 0.5 + 0.125 (20 - L) % below 20 m, 0.5 % above; prestressed concrete
     1.0 + 0.07 (20 - L) % and 1.0 %; filler beam and reinforced concrete 1.5 + 0.07 (20 - L) % and
-    1.5 %. (These values were taken from open implementations of the standard and from memory
-    of it, not read from its printed text: check them against the printed Table 6.6.)
+    1.5 %. These values were taken from open implementations of the standard and from memory
+    of it, not read from its printed text: check them against the printed Table 6.6.
 
     Parameters
     ----------
     bridge_type : {"steel", "composite", "prestressed concrete", "filler beam",
         "reinforced concrete"}
     span_length : float
-        L [m].
+        L [m], > 0.
+
+    Returns
+    -------
+    float
+        zeta [-].
     """
     kind = choice("bridge_type", bridge_type, BRIDGE_TYPES)
     span = number("span_length", span_length, "m", "positive")
@@ -413,16 +435,22 @@ def en1991_damping(bridge_type: str, span_length: float) -> float:
 
 
 def en1991_additional_damping(span_length: float) -> float:
-    """EN 1991-2:2003, 6.4.6.4(4), eq. (6.13), Figure 6.15: the additional damping for spans
-    below 30 m where the vehicle-bridge interaction is not modelled [-] (a fraction):
+    """EN 1991-2:2003, 6.4.6.4(4), eq. (6.13), Figure 6.15: the additional damping dzeta [-].
+
+    It applies to spans below 30 m where the vehicle-bridge interaction is not modelled:
     dzeta = (0.0187 L - 0.00064 L^2) / (1 - 0.0441 L - 0.0044 L^2 + 0.000255 L^3) %, zero from
-    30 m on; the total damping is zeta + dzeta (eq. 6.14). (The formula was recalled from the
-    standard, not read from its printed text: check it against eq. (6.13) and Figure 6.15.)
+    30 m on. The total damping is zeta + dzeta (eq. 6.14). The formula was recalled from the
+    standard, not read from its printed text: check it against eq. (6.13) and Figure 6.15.
 
     Parameters
     ----------
     span_length : float
-        L [m].
+        L [m], > 0.
+
+    Returns
+    -------
+    float
+        dzeta as a fraction [-] (0.01 is 1 %).
     """
     span = number("span_length", span_length, "m", "positive")
     if span >= EN1991_ADDITIONAL_DAMPING_SPAN:
@@ -440,24 +468,35 @@ def en1991_speed_range(
     refinement: int = 4,
     width: float = 0.05,
 ) -> np.ndarray:
-    """EN 1991-2:2003, 6.4.6.2: the speeds of a dynamic analysis, from 40 m/s to the maximum
-    design speed 1.2 x the line speed, every ``step``, and each resonant speed v = n_0 D / i in
-    the range with ``refinement`` times finer steps either side of it within +- ``width`` (the
-    standard asks for smaller steps near resonance without a number; these are railbridge's)
-    [m/s].
+    """EN 1991-2:2003, 6.4.6.2: the speeds of a dynamic analysis [m/s].
+
+    From 40 m/s to the maximum design speed 1.2 x the line speed, every ``step``. Around each
+    resonant speed v = n_0 D / i in the range the step is ``refinement`` times finer, within
+    +- ``width``. The standard asks for smaller steps near resonance without a number: these are
+    railbridge's.
 
     Parameters
     ----------
     line_speed : float
-        The maximum line speed at the site [m/s].
+        The maximum line speed at the site [m/s]; 1.2 x it must reach 40 m/s.
     step : float
-        The speed step [m/s].
+        The speed step [m/s], > 0; at most 100 000 speeds.
     resonant_speeds : sequence of float
         [m/s].
     refinement : int
         How many times finer the step near a resonant speed [-].
     width : float
         Half-width of the refined band, relative to the resonant speed [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The speeds, increasing [m/s].
+
+    Raises
+    ------
+    ParameterError
+        For a line speed below the range or a step that gives too many speeds.
     """
     line = number("line_speed", line_speed, "m/s", "positive")
     step = number("step", step, "m/s", "positive")
@@ -488,15 +527,17 @@ def en1991_dynamic_analysis_required(
     *,
     continuous: bool = False,
 ) -> tuple[bool, str]:
-    """EN 1991-2:2003, 6.4.4, Figure 6.9: is a dynamic analysis required? (True or False, and
-    the reason, naming the branch of the flow chart.)
+    """EN 1991-2:2003, 6.4.4, Figure 6.9: is a dynamic analysis required?
 
-    The branches railbridge can decide: above 200 km/h a dynamic analysis is required (the
-    exception for simple structures needs the (v/n_0)_lim of Annex F, Tables F.1 and F.2, which
-    railbridge does not hold: it answers "required" and says so); up to 200 km/h a continuous
-    bridge needs none (note 5: the EN 1990 A2.4.4.2 limits must be met); a simply supported span
-    needs none when n_0 lies within the limits of Figure 6.10, and one otherwise (again without
-    the Annex F exception).
+    The branches railbridge can decide:
+
+    - above 200 km/h it is required. The exception for simple structures needs the
+      (v/n_0)_lim of Annex F, Tables F.1 and F.2, which railbridge does not hold: it answers
+      "required" and says so;
+    - up to 200 km/h a continuous bridge needs none (note 5: the EN 1990 A2.4.4.2 limits must be
+      met);
+    - a simply supported span needs none when n_0 lies within the limits of Figure 6.10, and one
+      otherwise (again without the Annex F exception).
 
     Parameters
     ----------
@@ -508,6 +549,12 @@ def en1991_dynamic_analysis_required(
         n_0, the first bending frequency [Hz].
     continuous : bool
         Whether the bridge is continuous.
+
+    Returns
+    -------
+    required : bool
+    reason : str
+        The branch of the flow chart.
     """
     speed = number("line_speed", line_speed, "m/s", "positive")
     frequency = number("first_frequency", first_frequency, "Hz", "positive")
@@ -544,8 +591,9 @@ HSLM_B_SPAN = 7.0
 def en1991_hslm_set(
     span_lengths: Sequence[float], *, continuous: bool
 ) -> tuple[tuple[str, ...], str]:
-    """EN 1991-2:2003 Table 6.4: which HSLM the dynamic analysis uses (``("HSLM-A",)``,
-    ``("HSLM-B",)`` or both), with the reason.
+    """EN 1991-2:2003 Table 6.4: which HSLM the dynamic analysis uses, with the reason.
+
+    ``("HSLM-A",)``, ``("HSLM-B",)`` or both.
 
     A simply supported span below 7 m: HSLM-B; from 7 m, and a continuous structure: HSLM-A1 ...
     A10 (the table's single critical train of Annex E for simple spans is not used: all ten are
@@ -556,9 +604,14 @@ def en1991_hslm_set(
     Parameters
     ----------
     span_lengths : sequence of float
-        The spans [m].
+        The spans [m], each > 0; at least one.
     continuous : bool
         Whether they are continuous over their piers.
+
+    Returns
+    -------
+    models : tuple of str
+    reason : str
     """
     spans = [number("span_length", value, "m", "positive") for value in span_lengths]
     if not spans:

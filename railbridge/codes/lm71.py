@@ -3,30 +3,31 @@ its twist, by influence lines.
 
 **Load Model 71** (EN 1991-2 6.3.2, Figure 6.1): four point forces of 250 kN at 1.6 m spacing
 and a uniformly distributed 80 kN/m on either side, starting 0.8 m outside the outer forces, of
-unlimited length; the characteristic values times the classification factor alpha (6.3.2(3):
-1.0 for standard traffic, up to 1.46 where the line's authority says so) and, for the checks
-below, the dynamic factor Phi (6.4.5.2: Phi_2 for carefully maintained track, Phi_3 for standard
-maintenance). The distributed load is put where it is unfavourable (6.3.2(1): "the most
-unfavourable"): over every stretch of the deck where the quantity's influence line has the sign
-that adds to it, outside the point forces' 6.4 m; the point forces' group is moved along the
-deck in steps of :data:`POSITION_STEP`. That is the influence-line method, right for a
-continuous deck too (the load on the spans that deflect the one checked, not on those that
-lift it).
+unlimited length. The characteristic values are multiplied by the classification factor alpha
+(6.3.2(3): 1.0 for standard traffic, up to 1.46 where the line's authority says so). For the
+checks below they are also multiplied by the dynamic factor Phi (6.4.5.2: Phi_2 for carefully
+maintained track, Phi_3 for standard maintenance).
+
+The distributed load is put where it is unfavourable (6.3.2(1): "the most unfavourable"): over every
+stretch of the deck where the quantity's influence line has the sign that adds to it, outside the
+point forces' 6.4 m. The point forces' group is moved along the deck in steps of
+:data:`POSITION_STEP`. That is the influence-line method, right for a continuous deck too (the load
+on the spans that deflect the one checked, not on those that lift it).
 
 **The checks** (EN 1990 A2.4.4.2):
 
 - A2.4.4.2.3(1): the total vertical deflection along the track at most L / 600 in each span;
-- A2.4.4.2.2: the deck's twist t over a length of 3 m (the change of the track's cross level
-  over 3 m, the rails 1.5 m apart) at most 4.5 mm for V <= 120 km/h, 3.0 mm for 120 < V <= 200
-  km/h and 1.5 mm above 200 km/h (the code's recommended values; the check is along the track
-  on the deck, the transition from the embankment not included);
+- A2.4.4.2.2: the deck's twist t over a length of 3 m, the change of the track's cross level
+  over 3 m with the rails 1.5 m apart. At most 4.5 mm for V <= 120 km/h, 3.0 mm for
+  120 < V <= 200 km/h and 1.5 mm above 200 km/h, the code's recommended values. The check is
+  along the track on the deck, the transition from the embankment not included;
 - A2.4.4.2.4(2) (Table A2.8's note, the check of lateral vibration): the first lateral
   frequency of the deck at least 1.2 Hz.
 
-The influence lines are our beam's statics (exact: a unit vertical force at the track's
-eccentricity on every node, one factorisation) or, for a deck of imported modes, the modes'
-static sum (q_j = phi_j(x) / K_j per unit force: the displacements and rotations converge with
-the modes as 1 / n^4 and 1 / n^2, said in the result).
+The influence lines are our beam's statics, exact: a unit vertical force at the track's
+eccentricity on every node, one factorisation. For a deck of imported modes they are the modes'
+static sum, q_j = phi_j(x) / K_j per unit force; its displacements and rotations converge with
+the modes as 1 / n^4 and 1 / n^2, as the result says.
 
 References: EN 1991-2:2003, 6.3.2 and 6.4.5.2; EN 1990:2002/A1:2005, A2.4.4.2.
 """
@@ -88,10 +89,11 @@ def twist_limit(line_speed: float) -> float:
 def lm71_extreme(
     stations: np.ndarray, lines: np.ndarray, *, step: float = POSITION_STEP
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The largest and the least value of each quantity under LM71 (characteristic, alpha =
-    Phi = 1), from its influence line: the four forces at every position of the group (their
-    share read linearly between the stations), the distributed load over the stretches outside
-    the group where the line has the sign that adds.
+    """The largest and the least value of each quantity under LM71, from its influence line.
+
+    Characteristic values (alpha = Phi = 1). The four forces stand at every position of the group,
+    their share read linearly between the stations; the distributed load covers the stretches
+    outside the group where the line has the sign that adds.
 
     Parameters
     ----------
@@ -285,7 +287,7 @@ ALPHA_RANGE = (0.75, 1.46)
 
 
 def check_options(alpha: float, maintenance: str) -> float:
-    """The LM71 checks' alpha and maintenance, checked; returns alpha.
+    """The LM71 checks' alpha and maintenance, checked; returns alpha [-].
 
     Raises
     ------
@@ -309,8 +311,9 @@ def lm71_check(
     alpha: float = 1.0,
     maintenance: str = "standard",
 ) -> LM71Check:
-    """The deflection, twist and lateral-frequency checks of EN 1990 A2.4.4.2 under LM71 x alpha
-    x Phi (see the module docstring), on our beam or a deck of imported modes.
+    """The deflection, twist and lateral-frequency checks of EN 1990 A2.4.4.2 under LM71.
+
+    LM71 x alpha x Phi (see the module docstring), on our beam or a deck of imported modes.
 
     Parameters
     ----------
@@ -318,9 +321,18 @@ def lm71_check(
     line_speed : float
         The maximum line speed [m/s] (for the twist limit).
     alpha : float
-        The classification factor of EN 1991-2 6.3.2(3) [-].
+        The classification factor of EN 1991-2 6.3.2(3) [-], 0.75 to 1.46.
     maintenance : {"careful", "standard"}
         Phi_2 (carefully maintained track) or Phi_3.
+
+    Returns
+    -------
+    LM71Check
+
+    Raises
+    ------
+    ParameterError
+        For an alpha outside its range, an unknown maintenance or a bad line speed.
     """
     alpha = check_options(alpha, maintenance)
     limit = twist_limit(line_speed)

@@ -23,27 +23,36 @@ __all__ = [
 
 
 def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
-    """The DER estimate (decomposition of the excitation at resonance; ERRI D214, EN 1991-2
-    Annex E) of the peak mid-span acceleration of a simply supported span's first mode [m/s^2]::
+    """The DER estimate of the peak mid-span acceleration of a simple span's first mode [m/s^2].
+
+    DER, the decomposition of the excitation at resonance (ERRI D214, EN 1991-2 Annex E)::
 
         a = 4 / (pi m) A(L / lambda) G(lambda),  lambda = V / n_0,
         A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
         G = max_k (1 - exp(-2 pi zeta x_k / lambda)) / (zeta x_k)
                   sqrt((sum_(i<=k) P_i cos(2 pi x_i / lambda))^2 + (sum_(i<=k) P_i sin(...))^2),
 
-    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0), the
-    formula as open implementations of ERRI D214's method write it (not read from the report
-    itself). A screening estimate beside the time integration: against the first mode's
-    time integration at the resonant speeds of HSLM-A it was -2.5 to +4.7 % (mostly high) on
-    two spans, and zero where the span cancels the excitation (A = 0 at L / lambda = 1.5:
-    the integration then gives a small peak from the train's entry and exit; tests/test_hslm.py).
+    x_i each axle's distance from the first (the factor tends to 2 pi / lambda at x = 0). The
+    formula is as open implementations of ERRI D214's method write it, not read from the report.
 
     Parameters
     ----------
     span : SimpleSpan
     train : AxleTrain
     speed : float
-        [m/s].
+        [m/s], > 0.
+
+    Returns
+    -------
+    float
+        The peak acceleration [m/s^2].
+
+    Notes
+    -----
+    A screening estimate beside the time integration. Against the first mode's time integration
+    at the resonant speeds of HSLM-A it was -2.5 to +4.7 % (mostly high) on two spans. It is zero
+    where the span cancels the excitation (A = 0 at L / lambda = 1.5); the integration then gives
+    a small peak from the train's entry and exit (tests/test_hslm.py).
     """
     speed = number("speed", speed, "m/s", "positive")
     wavelength = speed / span.first_frequency
@@ -62,30 +71,40 @@ def der_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
 
 
 def lir_acceleration(span: SimpleSpan, train: AxleTrain, speed: float) -> float:
-    """The LIR estimate (residual influence line, "ligne d'influence résiduelle"; ERRI D214,
-    EN 1991-2 Annex E) of the peak mid-span acceleration of a simply supported span's first
-    mode [m/s^2]: the free vibrations each axle leaves behind once it has crossed, superposed
-    with their phases and their decay:
+    """The LIR estimate of the peak mid-span acceleration of a simple span's first mode [m/s^2].
+
+    LIR, the residual influence line ("ligne d'influence résiduelle"; ERRI D214, EN 1991-2
+    Annex E): the free vibrations each axle leaves behind once it has crossed, superposed with
+    their phases and their decay::
 
         a = 8 / (m lambda) A(L / lambda) G(lambda),  lambda = V / n_0,
         A = |cos(pi L / lambda) / ((2 L / lambda)^2 - 1)|,
         G = max_k |sum_(i<=k) P_i exp(2 pi j x_i / lambda) exp(-2 pi zeta (x_k - x_i) / lambda)|.
-
-    Derived here (not copied): one force P crossing the span at V drives the first mode,
-    q'' + w^2 q = (2 P / (m L)) sin(pi V t / L) for 0 <= t <= L / V, and leaves it (undamped
-    during the crossing) vibrating with the mid-span acceleration amplitude
-    (4 P / (m L)) K |cos(w L / 2 V)| / |1 - K^2|, K = V / (2 L n_0) = lambda / (2 L), which is
-    8 P A / (m lambda); the axles that have left (x_i, from the first) then add as phasors, each
-    damped over the time (x_k - x_i) / V since it left. Axles still on the span are left out
-    (their forced part): a screening estimate, like DER, whose G weights the axles as at
-    resonance instead; compared with the first mode's time integration in tests/test_hslm.py.
 
     Parameters
     ----------
     span : SimpleSpan
     train : AxleTrain
     speed : float
-        [m/s].
+        [m/s], > 0.
+
+    Returns
+    -------
+    float
+        The peak acceleration [m/s^2].
+
+    Notes
+    -----
+    Derived here, not copied. One force P crossing the span at V drives the first mode,
+    q'' + w^2 q = (2 P / (m L)) sin(pi V t / L) for 0 <= t <= L / V. It leaves the mode, undamped
+    during the crossing, vibrating with the mid-span acceleration amplitude
+    (4 P / (m L)) K |cos(w L / 2 V)| / |1 - K^2|, K = V / (2 L n_0) = lambda / (2 L), which is
+    8 P A / (m lambda). The axles that have left (x_i, from the first) then add as phasors, each
+    damped over the time (x_k - x_i) / V since it left.
+
+    Axles still on the span are left out (their forced part): a screening estimate, like DER,
+    whose G weights the axles as at resonance instead. Compared with the first mode's time
+    integration in tests/test_hslm.py.
     """
     speed = number("speed", speed, "m/s", "positive")
     wavelength = speed / span.first_frequency

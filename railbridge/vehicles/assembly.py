@@ -5,12 +5,12 @@ modules that import exudyn.
 
 Each :class:`~railbridge.vehicles.base.BodySpec` becomes a rigid body (``NodeRigidBodyRxyz``:
 no algebraic equations, small rotations read directly as roll, pitch, yaw), its held DOFs tied to
-ground by coordinate constraints. Each :class:`~railbridge.vehicles.base.WheelSpec` becomes a
-massless ``NodePoint`` whose three coordinates are tied to ground by coordinate constraints: the
-constraints' offsets are the prescribed wheel displacements (longitudinal 0, lateral, vertical),
-and their Lagrange multipliers are the wheel-rail contact forces (``wheels="constrained"``); or,
-with ``wheels="prescribed"``, nothing: the springs at the wheel end on the ground at its
-reference position, for the run to move that end in their force law. Each
+ground by coordinate constraints. With ``wheels="constrained"`` each
+:class:`~railbridge.vehicles.base.WheelSpec` becomes a massless ``NodePoint`` tied to ground by
+coordinate constraints: their offsets are the prescribed wheel displacements (longitudinal 0,
+lateral, vertical), their Lagrange multipliers the wheel-rail contact forces. With
+``wheels="prescribed"`` a wheel has no node: the springs at it end on the ground at its reference
+position, and the run moves that end in their force law. Each
 :class:`~railbridge.vehicles.base.SuspensionSpec` becomes a ``CartesianSpringDamper``.
 
 Two readings of gravity, side by side (see :func:`build_vehicle`):
@@ -66,9 +66,9 @@ DYNAMIC_CONSTRAINT_FORCE_SIGN = -1.0
 """Sign from a CoordinateConstraint's ``Force`` output to the force it exerts on its node.
 
 Exudyn 1.13.6 reports the Lagrange multiplier with opposite signs in its static and its dynamic
-solvers: a mass of 10 kg hanging (g = 10 m/s^2) on a spring from a held node reads +100 N after
-``SolveStatic`` and -100 N after ``SolveDynamic`` (Newmark or generalized-alpha, index 2 or 3),
-for the same state. tests/test_closed_form_vehicles.py and tests/test_rigid_deck.py pin both.
+solvers. A mass of 10 kg hanging (g = 10 m/s^2) on a spring from a held node reads +100 N after
+``SolveStatic`` and -100 N after ``SolveDynamic`` (Newmark or generalized-alpha, index 2 or 3).
+tests/test_closed_form_vehicles.py and tests/test_rigid_deck.py pin both.
 """
 
 
@@ -194,12 +194,11 @@ def build_vehicle(
         Put before the Exudyn names of its items (``"car 2 "``: several cars in one system need
         unique names); the returned maps stay keyed by the vehicle's own names.
     wheels : {"constrained", "prescribed"}
-        "constrained": each wheel an Exudyn point node held by coordinate constraints, whose
-        offsets carry the rail (the only way a wheel can ride on a deck, and the reference);
-        "prescribed": no wheel nodes, each spring's wheel end fixed at the wheel's reference
-        position, for :func:`railbridge.simulation.symbolic_spring_input` to move it (a wheel is
-        massless: its node only passes the spring's force to the rail). The bodies and springs
-        are the same.
+        "constrained": each wheel a point node held by coordinate constraints whose offsets carry
+        the rail (the reference, and the only way a wheel can ride on a deck). "prescribed": no
+        wheel nodes; each spring's wheel end is fixed at the wheel's reference position, and
+        :func:`railbridge.simulation.symbolic_spring_input` moves it. The bodies and springs are
+        the same.
 
     Returns
     -------

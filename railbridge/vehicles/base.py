@@ -173,11 +173,11 @@ class SuspensionSpec:
 class VehicleType(ABC):
     """Base of every vehicle type.
 
-    A subclass sets the class attributes ``type_name`` (the ``type`` key of its files),
-    ``parameters_class`` (a frozen dataclass whose fields are the file's tables) and, for the
-    conformance tests and the catalogue, ``example`` (a parameter file of the type: a catalogue
-    name or a path), and implements :meth:`bodies`, :meth:`suspensions`, :meth:`wheels` and
-    :attr:`length`. It may override :meth:`mode_label` and :attr:`mirror_pairs` to name its
+    A subclass sets the class attributes ``type_name``, the ``type`` key of its files, and
+    ``parameters_class``, a frozen dataclass whose fields are the file's tables. Its ``example``
+    is a parameter file of the type (a catalogue name or a path) for the conformance tests and
+    the catalogue. It implements :meth:`bodies`, :meth:`suspensions`, :meth:`wheels` and
+    :attr:`length`, and may override :meth:`mode_label` and :attr:`mirror_pairs` to name its
     modes in its own words.
 
     Parameters

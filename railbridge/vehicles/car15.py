@@ -6,9 +6,9 @@ axle boxes, between a bogie and its massless wheel; secondary ones at each side 
 between the bogie and the carbody. No longitudinal stiffness is given by the paper, so none is
 modelled: the bodies do not move along the track.
 
-Geometry (one reading of Table 1's five distances, see ``models/vehicles/xia-passenger-car.toml``):
-the wheel contact points and the primary springs lie at the axle-box level z = 0, at y = ±d_v;
-the bogie centre of gravity is b_z above them, the secondary springs a_z above that at y = ±l_v,
+Geometry, one reading of Table 1's five distances (``models/vehicles/xia-passenger-car.toml``):
+the wheel contact points and the primary springs lie at the axle-box level z = 0, at y = ±d_v.
+The bogie centre of gravity is b_z above them, the secondary springs a_z above that at y = ±l_v,
 the carbody centre of gravity l_z above the secondary springs.
 """
 
@@ -153,7 +153,13 @@ SIDES = (("left", 1.0), ("right", -1.0))
 
 @dataclass(frozen=True)
 class Car15(VehicleType):
-    """The 15-DOF car: carbody and two bogies, each with bounce, sway, roll, pitch and yaw."""
+    """The 15-DOF car: carbody and two bogies, each with bounce, sway, roll, pitch and yaw.
+
+    Parameters
+    ----------
+    parameters : Car15Parameters
+        Its file's tables (:func:`railbridge.vehicles.registry.load_vehicle`).
+    """
 
     type_name: ClassVar[str] = "car15"
     parameters_class: ClassVar[type] = Car15Parameters

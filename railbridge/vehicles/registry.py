@@ -94,7 +94,13 @@ def _installed() -> dict[str, tuple[type[VehicleType], str]]:
 
 
 def refresh_vehicle_types() -> dict[str, type[VehicleType]]:
-    """Look for plug-ins again (after installing one in a running session); returns the types."""
+    """Look for plug-ins again, after installing one in a running session.
+
+    Returns
+    -------
+    dict of str to type
+        Every known vehicle type by ``type_name`` (:func:`vehicle_types`).
+    """
     _installed.cache_clear()
     return vehicle_types()
 
@@ -104,6 +110,16 @@ def register_vehicle_type(cls: type[VehicleType]) -> type[VehicleType]:
 
     Other processes (the ``railbridge`` command, sweep workers) see a type declared as an entry
     point in the group :data:`ENTRY_POINT_GROUP`.
+
+    Parameters
+    ----------
+    cls : type
+        A subclass of :class:`~railbridge.vehicles.base.VehicleType`.
+
+    Returns
+    -------
+    type
+        ``cls``, unchanged.
 
     Raises
     ------
@@ -135,7 +151,19 @@ def vehicle_type_origins() -> dict[str, str]:
 
 
 def vehicle_type(name: Any, where: str = "") -> type[VehicleType]:
-    """The vehicle type called ``name`` (``where``: a prefix for the message, the file).
+    """The vehicle type called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        A ``type_name``: ``"car15"``, ``"sprung_mass"`` or a plug-in's.
+    where : str
+        A prefix for the message (the file that names the type).
+
+    Returns
+    -------
+    type
+        The :class:`~railbridge.vehicles.base.VehicleType` subclass.
 
     Raises
     ------
@@ -154,7 +182,20 @@ def vehicle_type(name: Any, where: str = "") -> type[VehicleType]:
 def load_vehicle(name_or_path: str | Path) -> VehicleType:
     """Load a vehicle file by catalogue name or path; its top-level ``type`` picks the type.
 
-    Returns an instance of that vehicle type.
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``models/vehicles/`` (``"xia-passenger-car"``) or a TOML file.
+
+    Returns
+    -------
+    VehicleType
+        An instance of the file's type.
+
+    Raises
+    ------
+    ParameterError
+        Naming the file: not found, no or an unknown ``type``, or a bad table or key.
     """
     path = resolve("vehicles", name_or_path)
     document = read_toml(path)

@@ -5,13 +5,14 @@ is at track position s(t) = s_0 + V t and wheel w at s(t) + x_w. Each wheel is m
 prescribed displacement:
 
 - lateral:  the rail's lateral irregularity;
-- vertical: the rail's vertical irregularity minus the wheel's own notch depth at its position;
+- vertical: the rail's vertical irregularity minus the wheel's own notch depth at its position.
 
-either as the offsets of the coordinate constraints that hold its node (``wheels =
-"constrained"``: set by a pre-step function, or the undulations as symbolic functions of time),
-or, with no wheel node, in the force law of the springs at it (``"prescribed"``, the default with
-symbolic rails: :func:`railbridge.simulation.symbolic_spring_input`, the notches as an offset of
-those springs set around each impact).
+With ``wheels = "constrained"`` the displacement is the offset of the coordinate constraints that
+hold the wheel's node, set by a pre-step function or, for the undulations, a symbolic function of
+time. With ``"prescribed"``, the default with symbolic rails, there is no wheel node: the
+displacement enters the force law of the springs at the wheel
+(:func:`railbridge.simulation.symbolic_spring_input`), the notches as an offset of those springs
+set around each impact.
 
 Two samplings of the rail irregularity, side by side (``sampling``):
 
@@ -413,9 +414,9 @@ def on_fine_grid(grid: np.ndarray, values: np.ndarray, steps: int) -> np.ndarray
     """Histories of a variable-step run on every fine step.
 
     The visited steps as they are; each other step by the cubic through the four nearest visited
-    steps of its own stretch of coarse steps (fewer where the stretch has fewer): the history is
-    smooth there, no notch pulse lies off the fine windows, and a stretch's interpolation never
-    reaches into a window, so that a pulse cannot ring into its neighbours.
+    steps of its own stretch of coarse steps (fewer where the stretch has fewer). The history is
+    smooth there, since no notch pulse lies off the fine windows; a stretch's interpolation never
+    reaches into a window, so a pulse cannot ring into its neighbours.
 
     Parameters
     ----------
@@ -554,10 +555,11 @@ def _body_motions(
 
 
 def _can_prescribe(vehicle: VehicleType, options: RunOptions) -> bool:
-    """Whether the run may model the wheels as prescribed ends of their springs: asked for,
-    every wheel the end of a spring (a wheel with none carries no force, which only its node
-    can say), and a vertical stiffness in every spring at a wheel (a notch enters it as the
-    equivalent offset of n + (d / k) n')."""
+    """Whether the run may model the wheels as prescribed ends of their springs.
+
+    It may when asked for, when every wheel ends a spring (a wheel with none carries no force,
+    which only its node can say), and when every spring at a wheel has a vertical stiffness (a
+    notch enters it as the equivalent offset n + (d / k) n')."""
     if options.wheels != "prescribed":
         return False
     wheels = {w.name for w in vehicle.wheels()}
@@ -581,12 +583,11 @@ def _notch_spring_offsets(
     spring k_z (dp_z + n) + d_z (dv_z + n').
 
     n' is the rate Newmark's method gives a held node over each pulse
-    (:func:`railbridge.simulation.held_rates`),
-    from rest at the step before it through the step after it, and zero elsewhere: what the
-    constrained wheel has when the pulse spans whole steps (as the default step makes it: the
-    rate left after a pulse is then 2e-11 of its peak); otherwise the held node keeps a rate
-    after the pulse, alternating from step to step, which the prescribed wheel has not. The
-    offset is then set only around the impacts."""
+    (:func:`railbridge.simulation.held_rates`), from rest at the step before it through the step
+    after it, and zero elsewhere. The constrained wheel has the same rate when the pulse spans
+    whole steps, as the default step makes it (the rate left after a pulse is then 2e-11 of its
+    peak). Otherwise the held node keeps a rate after the pulse, alternating from step to step,
+    which the prescribed wheel has not. The offset is set only around the impacts."""
     visited = np.arange(steps + 1) if grid is None else np.asarray(grid)
     laws = {s.name: s for s in vehicle.suspensions()}
     inputs = []

@@ -39,10 +39,10 @@ point nodes held on the rail by constraints."""
 POINTS_PER_WAVELENGTH = 40
 """Default resolution of the shortest rail wavelength [steps per wavelength]."""
 STEPS_PER_NOTCH = 10
-"""Default resolution of the shortest notch [steps per notch length]. Measured on the paper's car
-and 50 mm notch at 20 m/s: the wheel's peak force is 93.27 kN with 10 steps, 94.08 kN with 20,
-93.69 kN with 40 (the peak depends on where the steps fall on the pulse, not monotonically);
-5 steps give nonsense (152 kN and a negative force), hence the warning below 10."""
+"""Default resolution of the shortest notch [steps per notch length]. On the paper's car and 50 mm
+notch at 20 m/s the wheel's peak force is 93.27 kN with 10 steps, 94.08 kN with 20 and 93.69 kN
+with 40: it depends on where the steps fall on the pulse. Five steps give nonsense (152 kN and a
+negative force), hence the warning below 10."""
 MINIMUM_STEPS_PER_NOTCH = 10
 """Fewer steps per notch than this in a user's step triggers a warning."""
 STEPS_PER_PERIOD = 20
@@ -128,53 +128,28 @@ class RunOptions(Parameters):
 
     Parameters
     ----------
-    sampling : {"wheel", "car"}
-        How the wheels sample the rail irregularity (:mod:`railbridge.vehicles.rigid_deck`):
-        each at its own position (default, physically right) or every wheel at the car's.
-    gravity_stiffness : bool
-        The preloaded reading of gravity (:mod:`railbridge.vehicles.rigid_deck`); False: the
-        paper's linear model about static equilibrium.
-    initial_state : {"steady", "rest"}
-        "steady" (default): the vehicle starts in the steady state of its linear model under the
-        rail undulations it is already on (it has run over them for long: the paper's
-        assumption), so no start transient needs a run-in; "rest": it starts at rest in static
-        equilibrium, and ``run_in`` must let the transient die out. Notches are not part of the
-        steady state: their impacts start at their first impact B.
-    run_in : float
-        Distance run before the recorded part, not recorded, so that a start transient dies out
-        [m].
-    time_step : float or None
-        The run's finest step [s], on the notches (everywhere with ``stepping = "fixed"``); chosen
-        by :func:`choose_time_step` when None.
-    highest_frequency : float or None
-        Highest frequency of interest [Hz]; the vehicle's highest mode when None.
-    stepping : {"variable", "fixed"}
-        "variable" (default): the fine step of the notches only in a window around each notch
-        impact, elsewhere the step the undulations and the vehicle's modes need (a whole multiple
-        of the fine one, so that every step lands on the fine step's grid), the whole history
-        then given on the fine grid; "fixed": the fine step everywhere (the reference).
-        Without notches both are the same run.
-    rail_input : {"symbolic", "table"}
-        How the rail undulations reach Exudyn. "symbolic" (default): each wheel constraint's
-        offset is an Exudyn symbolic function of time (the sum of the harmonic undulations at the
-        wheel), evaluated in C++ with no Python per step; "table": a pre-step function sets each
-        offset to the tabulated profile before every step. The notches are set where they act,
-        in either case. The same numbers to round-off (tests/test_rigid_deck.py); "table" is the
-        way of any profile that is not a sum of harmonics, and the preloaded reading always takes
-        it (Exudyn's static settling would evaluate the functions at a pseudo-time 0 ... 1 s).
-    wheels : {"prescribed", "constrained"}
-        How the massless wheels reach Exudyn with ``rail_input = "symbolic"`` in the linear
-        reading. "prescribed" (default): no wheel nodes; each spring's wheel end moves with the
-        rail in the spring's own force law, k (dp + r) + d (dv + r'), the undulations as
-        symbolic functions of time and their exact rates, the notches through the spring's
-        offset with the rate Newmark's method gives a held wheel over each pulse (18
-        coordinates and 3 constraints against 42 and 27 for the paper's car: about a quarter
-        less time per step). "constrained": each wheel a point node held on the rail by
-        coordinate constraints (the reference; what tabulated rails (random tracks, measured
-        profiles, ``rail_input = "table"``), the preloaded reading and the coupled run always
-        use, and the run's choice when a wheel has no spring or a spring at a wheel no vertical
-        stiffness). The two agree to the discretisation of the wheel's rate
-        (tests/test_fast_car_run.py).
+    sampling : {"wheel", "car"}, default "wheel"
+        Where each wheel reads the rail: its own position (physically right) or the car's.
+    gravity_stiffness : bool, default False
+        Run preloaded under gravity; False: the paper's linear model.
+    initial_state : {"steady", "rest"}, default "steady"
+        Start in the linear steady state on the undulations (the paper's; notches excepted) or
+        at rest.
+    run_in : float, default 0
+        Distance run unrecorded, for a start transient to die out [m].
+    time_step : float or None, default None
+        Finest step, used on the notches [s]; None: :func:`choose_time_step`.
+    highest_frequency : float or None, default None
+        Highest frequency of interest [Hz]; None: the vehicle's highest mode.
+    stepping : {"variable", "fixed"}, default "variable"
+        The fine step only around notch impacts (the fast default) or everywhere (the reference).
+    rail_input : {"symbolic", "table"}, default "symbolic"
+        Undulations as Exudyn symbolic functions of time or a table (the same to round-off);
+        the preloaded reading uses "table".
+    wheels : {"prescribed", "constrained"}, default "prescribed"
+        No wheel nodes, the rail's motion in the springs' force law (the fast default), or a node
+        per wheel held on the rail (the reference), which tabulated rails, the preloaded reading
+        and the coupled run always use.
     """
 
     sampling: str = choice_field(SAMPLINGS, default="wheel")

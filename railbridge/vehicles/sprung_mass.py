@@ -63,7 +63,14 @@ class SprungMassSuspension(Parameters):
 
 @dataclass(frozen=True, slots=True)
 class SprungMassParameters:
-    """Parameter set of a :class:`SprungMass` (the tables of its file)."""
+    """Parameter set of a :class:`SprungMass` (the tables of its file).
+
+    Parameters
+    ----------
+    meta : Meta
+    body : SprungMassBody
+    suspension : SprungMassSuspension
+    """
 
     meta: Meta
     body: SprungMassBody
@@ -72,7 +79,13 @@ class SprungMassParameters:
 
 @dataclass(frozen=True)
 class SprungMass(VehicleType):
-    """One body with bounce only, on one vertical spring-damper over one wheel."""
+    """One body with bounce only, on one vertical spring-damper over one wheel.
+
+    Parameters
+    ----------
+    parameters : SprungMassParameters
+        Its file's tables (:func:`railbridge.vehicles.registry.load_vehicle`).
+    """
 
     type_name: ClassVar[str] = "sprung_mass"
     parameters_class: ClassVar[type] = SprungMassParameters

@@ -38,7 +38,7 @@ class TrainComposition(Parameters):
         Cars in each unit [-].
     gap_between_units : float
         Extra distance between the couplers of two units, beyond the cars' own lengths [m];
-        0 by default (used with two units or more).
+        0 by default, used with two units or more.
     """
 
     vehicle: str
@@ -105,7 +105,23 @@ class Train:
 
 
 def load_train(name_or_path: str | Path) -> Train:
-    """Load a train file by catalogue name or path, with its vehicle."""
+    """Load a train file by catalogue name or path, with its vehicle.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``models/trains/`` or a TOML file.
+
+    Returns
+    -------
+    Train
+
+    Raises
+    ------
+    ParameterError
+        Naming the file: not found, an unknown or missing table, a bad key, or a vehicle that
+        does not load.
+    """
     path = resolve("trains", name_or_path)
     document = read_toml(path)
     for key in document:

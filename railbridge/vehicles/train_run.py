@@ -125,6 +125,7 @@ def check_notch_cars(train: Train, irregularities: Any) -> None:
     Raises
     ------
     ParameterError
+        Naming the notch, the car and the train's number of cars.
     """
     for index, notch in enumerate(irregularities.notches, start=1):
         for car in notch.cars:
@@ -203,6 +204,13 @@ def run_train(
     Returns
     -------
     TrainRun
+
+    Raises
+    ------
+    ParameterError
+        A bad argument, or a notch naming a car or a wheel the train does not have.
+    SimulationError
+        If Exudyn's solver fails.
     """
     speed = number("speed", speed, "m/s", "positive")
     number("span_length", span_length, "m", "positive")
