@@ -1,5 +1,7 @@
-"""The bridge deck: its parameters, the 3D beam (pure numpy/scipy), its modes and damping, the
-section results, and the passage in Exudyn (the loads it carries are in :mod:`railbridge.loads`).
+"""The bridge deck: its parameters, the 3D beam, its modes and damping, the section results, the
+passage in Exudyn.
+
+The beam is pure numpy/scipy; the loads it carries are in :mod:`railbridge.loads`.
 
 - :mod:`~railbridge.bridge.parameters`: a beam's bridge file (:class:`Bridge`);
 - :mod:`~railbridge.bridge.files`: any bridge file (:func:`load_bridge`): a beam, a deck of

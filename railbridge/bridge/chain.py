@@ -1,14 +1,14 @@
 """A chain of simply supported decks in the FE model: each deck's own beam stepped in Exudyn.
 
-The decks of a chain (``[chain] decks = [...]``, :func:`railbridge.bridge.files.chain_bridge`)
-share no mode and no force: deck K carries the train's loads while they are on its stretch of
-track, shifted by the spans before it. :func:`solve_chain_passage` runs the FE passage
-(:func:`railbridge.bridge.passage.solve_passage`, each deck's Rayleigh damping) on every deck
-and reads the same results the modal chain reports, under the same names: every deck's sections
-of :data:`CHAIN_SECTIONS` (``"span 2 midspan My"``) and its bearings'
-reactions (``"reaction span 2 start uz"``), the train's part (no self weight, as the modal
-chain's). It is the reference of the modal chain (``passage.bridge_model = "fe"`` on a chain
-bridge), as the FE beam is of the modal beam.
+The decks of a chain (``[chain] decks = [...]``, :func:`railbridge.bridge.files.chain_bridge`) share
+no mode and no force: deck K carries the train's loads while they are on its stretch of track,
+shifted by the spans before it. :func:`solve_chain_passage` runs the FE passage
+(:func:`railbridge.bridge.passage.solve_passage`, each deck's Rayleigh damping) on every deck. It
+reads the results the modal chain reports, under the same names: every deck's sections of
+:data:`CHAIN_SECTIONS` (``"span 2 midspan My"``) and its bearings' reactions
+(``"reaction span 2 start uz"``), the train's part without self weight. It is the reference of the
+modal chain (``passage.bridge_model = "fe"`` on a chain bridge), as the FE beam is of the modal
+beam.
 """
 
 from __future__ import annotations

@@ -39,10 +39,10 @@ def rayleigh_coefficients(
 ) -> RayleighDamping:
     """Rayleigh coefficients giving the same damping ratio at two frequencies.
 
-    With C = alpha M + beta K the modal damping ratio is
-    zeta(omega) = alpha / (2 omega) + beta omega / 2 (Clough and Penzien 1993, eq. 12-32);
-    zeta(omega_1) = zeta(omega_2) = zeta gives alpha = 2 zeta omega_1 omega_2 / (omega_1 + omega_2)
-    and beta = 2 zeta / (omega_1 + omega_2).
+    With C = alpha M + beta K the modal damping ratio is zeta(omega) = alpha / (2 omega) + beta
+    omega / 2 (Clough and Penzien 1993, eq. 12-32). Setting zeta(omega_1) = zeta(omega_2) = zeta
+    gives alpha = 2 zeta omega_1 omega_2 / (omega_1 + omega_2) and beta = 2 zeta / (omega_1 +
+    omega_2).
 
     Parameters
     ----------

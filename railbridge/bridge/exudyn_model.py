@@ -235,10 +235,11 @@ def build_free_bridge(
     damping: RayleighDamping | tuple[float, float] | None = None,
     force_vector: np.ndarray | None = None,
 ) -> FreeBridgeSystem:
-    """Add the beam to ``mbs`` on its free DOFs (not assembled): no constraint equations, so the
-    linear system is a plain ODE2 one (Exudyn computes no Lagrange multipliers, about 40 % fewer
-    operations per step than with the bearings as constraints); the bearings' reactions follow
-    from the equations of motion at the held DOFs afterwards.
+    """Add the beam to ``mbs`` on its free DOFs (not assembled).
+
+    With no constraint equations the linear system is a plain ODE2 one: Exudyn computes no
+    Lagrange multipliers, fewer operations per step than with the bearings as constraints. The
+    bearings' reactions follow afterwards from the equations of motion at the held DOFs.
 
     Parameters
     ----------

@@ -43,8 +43,24 @@ CHAIN_TABLES = ("meta", "chain", "geometry")
 
 
 def load_bridge(name_or_path: str | Path) -> Bridge | ImportedBridge:
-    """Load a bridge file by catalogue name (``"box-girder-36m"``) or by path: a beam, a deck
-    of imported modes or a chain of decks (see the module docstring)."""
+    """Load a bridge file: a beam, a deck of imported modes or a chain of decks.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``models/bridges/`` (``"box-girder-36m"``) or a TOML file. A ``[modes]`` table
+        makes it a deck of imported modes, a ``[chain]`` table a chain (see the module
+        docstring).
+
+    Returns
+    -------
+    Bridge or ImportedBridge
+
+    Raises
+    ------
+    ParameterError
+        Naming the file, the table, the key and the value (with its unit and range).
+    """
     path = resolve("bridges", name_or_path)
     document = read_toml(path)
     if "modes" in document:
@@ -90,11 +106,12 @@ def chain_bridge(
     track_eccentricity: float = 0.0,
     path: Path | None = None,
 ) -> ImportedBridge:
-    """A chain of simply supported decks as one deck of imported modes: each beam deck's
-    ``source.modes_per_deck`` lowest modes (with the sections of :data:`CHAIN_SECTIONS` and
-    its bearings' reactions), each modes deck as it is; each mode damped by its deck's own
-    damping (a beam's Rayleigh at the mode's frequency) or ``source.damping_ratio``; the
-    bearings at every joint."""
+    """A chain of simply supported decks as one deck of imported modes, bearings at every joint.
+
+    A beam deck gives its ``source.modes_per_deck`` lowest modes, with the sections of
+    :data:`CHAIN_SECTIONS` and its bearings' reactions; a modes deck is taken as it is. Each mode
+    is damped by its deck's own damping (a beam's Rayleigh at the mode's frequency) or by
+    ``source.damping_ratio``."""
     from .beam import beam_model
     from .damping import bridge_rayleigh, rayleigh_damping_ratio
     from .imported_passage import beam_modes_file, chain_modes

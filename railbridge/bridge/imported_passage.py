@@ -1,8 +1,9 @@
-"""The passage on a deck of imported modes (:mod:`railbridge.bridge.imported`): moving loads on
-the modes by Newmark's exact recurrence, the static response, the reported histories the file
-carries with the static correction from its influence lines, the deck's motion under the wheels
-for the coupled interaction; and our own beam written as a modes file (:func:`beam_modes_file`),
-so that the two paths meet.
+"""The passage on a deck of imported modes (:mod:`railbridge.bridge.imported`).
+
+- Moving loads on the modes by Newmark's exact recurrence, and the static response;
+- the reported histories the file carries, with the static correction from its influence lines;
+- the deck's motion under the wheels, for the coupled interaction;
+- our own beam written as a modes file (:func:`beam_modes_file`), so that the two paths meet.
 """
 
 from __future__ import annotations
@@ -36,10 +37,11 @@ SECTION_SIDE_OFFSET = 1e-4
 
 
 def _inside_stations(model: Any, sections: dict[str, float]) -> np.ndarray:
-    """The extra stations of a modes file of our beam: for every section at a node, a point
-    :data:`SECTION_SIDE_OFFSET` inside the element whose end force the section reads (a section
-    force's influence line jumps at its section, by the load on that element; a line sampled at
-    the nodes alone spreads the jump over the element)."""
+    """The extra stations of a modes file of our beam.
+
+    For every section at a node, a point :data:`SECTION_SIDE_OFFSET` inside the element whose end
+    force the section reads. A section force's influence line jumps at its section, by the load
+    on that element; a line sampled at the nodes alone would spread the jump over the element."""
     nodes = np.asarray(model.node_positions, dtype=float)
     points = []
     for x in sections.values():
@@ -54,15 +56,32 @@ def _inside_stations(model: Any, sections: dict[str, float]) -> np.ndarray:
 def beam_modes_file(
     model: Any, modes: Any, *, name: str, source: str, sections: dict[str, float] | None = None
 ) -> ImportedModes:
-    """Our own beam's modes as a modes file: the FE beam's mass-normalised shapes at its nodes
-    (uz, uy, rx), and at each named section its six section forces per mode (the section
-    forces of the mode's shape: the stiffness rows of :class:`railbridge.bridge.sections.
-    Readings` applied to it) and every bearing's reaction per mode (K phi at the held DOFs).
+    """Our own beam's modes as a modes file.
 
-    The influence lines (of a unit vertical force, lateral force and torque) are the beam's
-    statics at the nodes and, for each section at a node, at a point just inside the element
-    its force is read on (:func:`_inside_stations`: there the load on that element enters the
-    section force, the line's jump), where the shapes are the elements' interpolation."""
+    The file holds the FE beam's mass-normalised shapes at its nodes (uz, uy, rx). At each named
+    section it holds six section forces per mode: the stiffness rows of
+    :class:`railbridge.bridge.sections.Readings` applied to the mode's shape. Every bearing's
+    reaction per mode is K phi at the held DOFs.
+
+    The influence lines of a unit vertical force, lateral force and torque are the beam's statics
+    at the nodes. For each section at a node they are also read just inside the element its
+    force is read on (:func:`_inside_stations`), where the load on that element enters the
+    section force: the line's jump. The shapes there are the elements' interpolation.
+
+    Parameters
+    ----------
+    model : BeamModel
+    modes : BeamModes
+        Its modes (:func:`railbridge.bridge.modes.beam_modes`).
+    name, source : str
+        The file's ``name`` and ``source``.
+    sections : dict of str to float, optional
+        Named sections and their track positions [m].
+
+    Returns
+    -------
+    ImportedModes
+    """
     from .sections import Readings
 
     sections = sections or {}
@@ -383,11 +402,12 @@ def solve_imported_passage(
     damping: tuple[float, float] | None = None,
     damping_ratios: np.ndarray | None = None,
 ) -> ImportedResponse:
-    """Moving loads over imported modes: M_j q_j'' + c_j M_j q_j' + K_j q_j = sum over the loads
-    of phi_j . load (the vertical force on the vertical shape at the load's lateral position,
-    the lateral force on the lateral shape, the roll moment on the twist, the pitch and yaw
-    moments on the shapes' slopes), by Newmark's exact recurrence from the static state of the
-    first loads.
+    """Moving loads over imported modes, by Newmark's exact recurrence from the static state.
+
+    M_j q_j'' + c_j M_j q_j' + K_j q_j = sum over the loads of phi_j . load. The vertical force
+    acts on the vertical shape at the load's lateral position, the lateral force on the lateral
+    shape, the roll moment on the twist, the pitch and yaw moments on the shapes' slopes. The
+    recurrence starts from the static state of the first loads.
 
     Parameters
     ----------
@@ -401,6 +421,15 @@ def solve_imported_passage(
     damping_ratios : numpy.ndarray, optional
         (n_modes,) zeta_j: c_j = 2 zeta_j omega_j. Without either, the file's damping ratios,
         which it must then give.
+
+    Returns
+    -------
+    ImportedResponse
+
+    Raises
+    ------
+    ParameterError
+        When no damping is given and the file gives no damping ratio.
     """
     from .modal_passage import newmark_recurrence
 
@@ -490,10 +519,11 @@ def file_histories(response: ImportedResponse) -> dict[str, tuple[np.ndarray, st
 
 
 class ImportedSampler:
-    """The deck's motion under every wheel input of a train over imported modes, step by step:
-    (n_t, n_inputs, n_cars) the vertical motion under each wheel's rail (uz + y rx) and the
-    lateral one at the rails' height (uy - h rx), from the modal coordinates (the counterpart of
-    :class:`railbridge.interaction.iteration.DeckSampler` for a beam).
+    """The deck's motion under every wheel input of a train over imported modes, step by step.
+
+    (n_t, n_inputs, n_cars): the vertical motion under each wheel's rail (uz + y rx) and the
+    lateral one at the rails' height (uy - h rx), from the modal coordinates. The counterpart of
+    :class:`railbridge.interaction.iteration.DeckSampler` for a beam.
 
     Parameters
     ----------
@@ -540,16 +570,17 @@ JOINT = 1e-6
 
 
 def chain_modes(decks: list[ImportedModes], *, name: str, source: str) -> ImportedModes:
-    """A chain of simply supported decks (separate decks one after the other, each on its own
-    bearings, a joint at each pier) as one modes file: each deck's modes along its own stretch
-    of track and zero on the others (the decks do not share a mode), its sections and
-    reactions prefixed ``"span K "`` (``"span 2 midspan"``, ``"span 2 start uz"``), its
-    influence lines zero off its stretch; the modes in increasing frequency.
+    """A chain of simply supported decks as one modes file, the modes in increasing frequency.
 
-    At a joint the two decks' end stations are :data:`JOINT` apart (the next deck's first
-    station moved by it), so that a deck's influence lines jump there (a bearing's reaction
-    feels no load on the next deck); both decks' shapes must vanish there (each deck held
-    vertically, laterally and in twist at its ends).
+    The decks are separate, one after the other, each on its own bearings, a joint at each pier.
+    They share no mode: each deck's modes lie along its own stretch of track, zero on the others.
+    Its sections and reactions are prefixed ``"span K "`` (``"span 2 midspan"``,
+    ``"span 2 start uz"``), its influence lines zero off its stretch.
+
+    At a joint the two decks' end stations are :data:`JOINT` apart, the next deck's first station
+    moved by it. So a deck's influence lines jump there: a bearing's reaction feels no load on the
+    next deck. Both decks' shapes must vanish there, each deck held vertically, laterally and in
+    twist at its ends.
 
     Raises
     ------

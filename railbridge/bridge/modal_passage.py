@@ -2,9 +2,9 @@
 
 The deck's lowest modes (mass-normalised shapes Phi, circular frequencies omega, from
 :func:`railbridge.bridge.modes.beam_modes`) become one ``NodeGenericODE2`` with
-``ObjectGenericODE2`` (M = I, K = diag(omega^2), D = alpha I + beta diag(omega^2), the Rayleigh
-damping exactly), stepped by the shared Newmark sequence of :mod:`railbridge.simulation` with the
-modal loads Phi^T f(t) set each step. The displacements are
+``ObjectGenericODE2``: M = I, K = diag(omega^2), D = alpha I + beta diag(omega^2), the Rayleigh
+damping exactly. It is stepped by the shared Newmark sequence of :mod:`railbridge.simulation`,
+the modal loads Phi^T f(t) set each step. The displacements are
 
     u(t) = u_self weight + Phi q(t) + R f(t),    R = K^-1 - Phi Omega^-2 Phi^T,
 
@@ -21,13 +21,13 @@ the beam and the cutoff (the modes, R, the self weight's deflection) is computed
 
 Two integrators of the modal equations, the same Newmark scheme (average acceleration): Exudyn's
 (``integrator="exudyn"``, the system above) and its exact recurrence in numpy
-(``integrator="recurrence"``, the default): with a constant step each decoupled modal equation
+(``integrator="recurrence"``, the default). With a constant step each decoupled modal equation
 q'' + c q' + omega^2 q = f under Newmark is a linear time-invariant recurrence of second order
-from f to q (its coefficients from Newmark's update, :func:`newmark_filter`), run by
+from f to q, its coefficients from Newmark's update (:func:`newmark_filter`). It is run by
 :func:`railbridge.signals.recursive_filter_rows` (LAPACK's banded triangular solve, all modes in
-one), in microseconds instead of Exudyn's per-step cost;
-the two agree to round-off (tests/test_modal_recurrence.py). Exudyn's system stays the one the
-coupled vehicle-bridge models build on.
+one), with no per-step cost in Python or Exudyn. The two agree to round-off
+(tests/test_modal_recurrence.py). Exudyn's system stays the one the coupled vehicle-bridge models
+build on.
 """
 
 from __future__ import annotations
@@ -150,8 +150,9 @@ def modal_basis(
 
 @dataclass(frozen=True)
 class ModalResponse(BeamReadout):
-    """The deck's response on its modes: modal coordinates, and the readings of any result (a
-    :class:`~.response.BeamResponse`).
+    """The deck's response on its modes: modal coordinates, and the readings of any result.
+
+    A :class:`~.response.BeamResponse`.
 
     Parameters
     ----------
@@ -280,7 +281,7 @@ def _modal_system(
     index = np.arange(count)
     for diagonal in (np.ones(count), omega**2, damping):
         # diagonal and sparse: Exudyn's sparse products and solver then cost O(modes) a step
-        # (20 000 against 14 000 steps/s for 73 modes, the same numbers to 3e-15)
+        # (faster than dense matrices, the same numbers to 3e-15)
         container = exu.MatrixContainer()
         container.SetWithSparseMatrix(
             np.column_stack([index, index, diagonal]),
@@ -338,10 +339,10 @@ def newmark_filter(
     q_n = sum_i b_i f_(n-i) - a_1 q_(n-1) - a_2 q_(n-2), and the same for v with its own b.
 
     With a_n = f_n - c v_n - k q_n (the equation of motion at each step) Newmark's update is
-    x_(n+1) = A x_n + B0 f_n + B1 f_(n+1) on x = (q, v); with y = x - B1 f it is the state
-    space y_(n+1) = A y_n + (A B1 + B0) f_n, x_n = y_n + B1 f_n, whose transfer functions have
-    the denominator det(z I - A) and the numerators e_i^T adj(z I - A) (A B1 + B0) +
-    B1_i det(z I - A).
+    x_(n+1) = A x_n + B0 f_n + B1 f_(n+1) on x = (q, v). With y = x - B1 f it is the state
+    space y_(n+1) = A y_n + (A B1 + B0) f_n, x_n = y_n + B1 f_n. Its transfer functions have
+    the denominator det(z I - A) and the numerators
+    e_i^T adj(z I - A) (A B1 + B0) + B1_i det(z I - A).
 
     Parameters
     ----------
@@ -451,6 +452,12 @@ def solve_modal_passage(
     -------
     ModalResponse
         At every step; its ``read`` gives any result, its ``displacement`` the full field.
+
+    Raises
+    ------
+    ParameterError
+        A bad argument (named, with its value and unit), loads off the step grid, element loads
+        of another beam or scheme, or no mode of ``families`` below the cutoff.
     """
     time_step, gravity, times = _checked_modal(model, moving, time_step, gravity, scheme)
     choice("integrator", integrator, MODAL_INTEGRATORS)

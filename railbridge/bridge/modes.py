@@ -23,11 +23,13 @@ from .parameters import DOF_NAMES
 
 MODAL_CUTOFF_FREQUENCY = 700.0
 """Highest mode the modal bridge keeps by default [Hz] (73 modes of the paper's 438-DOF deck),
-with the static correction of the rest. Chosen by the measured agreement with the FE bridge on
-the paper's three cases at the default step (the largest difference on a Table 4 history,
-peak-normalised): 1.64 % with 100 Hz (15 modes; Y reaction at node 1), 0.50 % with 500 Hz,
-0.37 % with 700 Hz; on the deck acceleration counted to 30 Hz 0.49 %, 0.21 %, 0.17 %
-(scripts/benchmark.py reports it as modal_vs_fe_max_relative_difference)."""
+with the static correction of the rest.
+
+Chosen by the agreement with the FE bridge on the paper's three cases at the default step, the
+largest peak-normalised difference on a Table 4 history. It was 1.64 % with 100 Hz (15 modes;
+Y reaction at node 1), 0.50 % with 500 Hz and 0.37 % with 700 Hz. On the deck acceleration
+counted to 30 Hz it was 0.49 %, 0.21 % and 0.17 %. scripts/benchmark.py reports it as
+modal_vs_fe_max_relative_difference."""
 STEPS_PER_BRIDGE_PERIOD = 20
 """Steps per period of the highest deck frequency of interest [-]."""
 
@@ -243,12 +245,21 @@ def beam_modes_below(model: BeamModel, cutoff_frequency: float) -> BeamModes:
     """Every undamped mode of the beam up to ``cutoff_frequency`` [Hz], and none above.
 
     LAPACK computes the eigenvalues of at most (2 pi f_c)^2 alone (``subset_by_value``), with
-    their vectors: for the paper's deck and 700 Hz, 73 of 431 (0.023 s, against 0.07 s for
-    the lowest 430 by index, the count a per-hertz estimate asked for before). The same
-    eigenpairs as :func:`beam_modes`' lowest ones to the dense solver's accuracy (each
-    omega^2 within a few eps lambda_max, tests/test_table3_bridge.py); a shape's sign is
-    LAPACK's either way, and a cutoff within that accuracy of a mode's frequency may keep it
-    or not. Kept per beam (by identity) and cutoff, the cutoff checked first.
+    their vectors: for the paper's deck and 700 Hz, 73 of 431. They are the same eigenpairs as
+    :func:`beam_modes`' lowest ones to the dense solver's accuracy, each omega^2 within a few
+    eps lambda_max (tests/test_table3_bridge.py). A shape's sign is LAPACK's either way, and a
+    cutoff within that accuracy of a mode's frequency may keep it or not. Kept per beam (by
+    identity) and cutoff, the cutoff checked first.
+
+    Parameters
+    ----------
+    model : BeamModel
+    cutoff_frequency : float
+        [Hz], > 0.
+
+    Returns
+    -------
+    BeamModes
 
     Raises
     ------

@@ -138,9 +138,9 @@ model's (72 elements on its 36 m span)."""
 
 DEFAULT_ELEMENTS_PER_SPAN = 12
 """Fewest elements on the shortest span of a deck whose file gives no ``number_of_elements``
-[-]: four on each half wave of the third bending mode, the highest mode EN 1990 A2.4.4.2.1's
-counting frequency always takes in (max(30 Hz, 1.5 n_0, n_3)); its frequency is then within
-0.1 % of the exact beam's (``tests/test_parameter_files_start_easy.py``)."""
+[-]. That is four on each half wave of the third bending mode, the highest mode that EN 1990
+A2.4.4.2.1's counting frequency max(30 Hz, 1.5 n_0, n_3) always takes in. Its frequency is then
+within 0.1 % of the exact beam's (``tests/test_parameter_files_start_easy.py``)."""
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,11 +1,11 @@
 """The bridge under moving loads in Exudyn: a linear time integration of the FE deck.
 
 :func:`solve_passage` builds the deck on its free DOFs with
-:func:`railbridge.bridge.exudyn_model.build_free_bridge` (the bearings' DOFs are held at zero by
-elimination, so no constraint equations), starts from the static deflection under the self weight
-(and the first row of loads), and steps it with the shared Newmark sequence of
-:mod:`railbridge.simulation` (average acceleration, one factorisation, one sparse solve per step:
-the exact Newmark step of the linear system). A pre-step function sets the object's
+:func:`railbridge.bridge.exudyn_model.build_free_bridge`: the bearings' DOFs are held at zero by
+elimination, so there are no constraint equations. It starts from the static deflection under the
+self weight and the first row of loads. It steps with the shared Newmark sequence of
+:mod:`railbridge.simulation`: average acceleration, one factorisation, one sparse solve per step,
+the exact Newmark step of the linear system. A pre-step function sets the object's
 ``forceVector`` to self weight plus the loads of the step. The bearings' reactions follow from
 the equations of motion at the held DOFs (:meth:`railbridge.bridge.sections.Readings.reactions`).
 
@@ -94,10 +94,10 @@ class BridgeResponse(BeamReadout):
         Exudyn version, integrator and solver settings, scheme, damping, gravity, output
         period, wall time.
     rates : NewmarkRates or (numpy.ndarray, numpy.ndarray)
-        Where the velocities and accelerations come from: with every step stored, the Newmark
-        relations on the displacements (:class:`railbridge.simulation.NewmarkRates`: the full
+        Where the velocities and accelerations come from. With every step stored, the Newmark
+        relations on the displacements (:class:`railbridge.simulation.NewmarkRates`); the full
         fields are built only when :attr:`velocity` or :attr:`acceleration` is read, and
-        :meth:`read` takes each reading's rates from its own displacement part); with
+        :meth:`read` takes each reading's rates from its own displacement part. With
         ``output_every`` > 1, the (n_out, n_dofs) fields Exudyn stored.
     """
 
@@ -217,10 +217,10 @@ class _ElementLoads:
 class _FreeRows:
     """The force vector on the free DOFs of each step: the base force plus the step's loads.
 
-    From element loads, each step's nonzero entries are mapped to the free DOFs once (those on
-    held DOFs dropped): a step then costs a copy of the base and one indexed addition, half the
-    time of building the full row and taking its free part (the same numbers: a step's entries
-    are on distinct DOFs)."""
+    From element loads, each step's nonzero entries are mapped to the free DOFs once, those on
+    held DOFs dropped. A step then costs a copy of the base and one indexed addition, cheaper
+    than building the full row and taking its free part; the numbers are the same, since a step's
+    entries are on distinct DOFs."""
 
     def __init__(self, source: _DenseLoads | _ElementLoads, base: np.ndarray, free: np.ndarray):
         self.source, self.base, self.free = source, base[free], free
@@ -442,6 +442,8 @@ def solve_passage(
 
     Raises
     ------
+    ParameterError
+        A bad argument, named with its value and unit.
     SimulationError
         If Exudyn's solver fails or returns non-finite values.
     """

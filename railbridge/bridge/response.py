@@ -1,11 +1,15 @@
 """What a passage's response offers, whatever the bridge model: one API for the deck's response.
 
-Four responses implement it: the FE beam's (:class:`railbridge.bridge.passage.BridgeResponse`),
-its modes' (:class:`railbridge.bridge.modal_passage.ModalResponse`), a modes file's
-(:class:`railbridge.bridge.imported_passage.ImportedResponse`) and a chain of FE decks'
-(:class:`railbridge.bridge.chain.ChainResponse`). :class:`DeckResponse` is what every one of them
-answers; :class:`BeamResponse` adds what the two responses of our own beam answer besides (any
-linear reading of the beam, a DOF's history, the full fields).
+Four responses implement it:
+
+- the FE beam's (:class:`railbridge.bridge.passage.BridgeResponse`);
+- its modes' (:class:`railbridge.bridge.modal_passage.ModalResponse`);
+- a modes file's (:class:`railbridge.bridge.imported_passage.ImportedResponse`);
+- a chain of FE decks' (:class:`railbridge.bridge.chain.ChainResponse`).
+
+Every one of them answers :class:`DeckResponse`. :class:`BeamResponse` adds what the two
+responses of our own beam answer besides: any linear reading of the beam, a DOF's history, the
+full fields.
 
 Both are :class:`typing.Protocol` classes, checkable with ``isinstance``: a response satisfies
 them by having the members, not by inheriting. :class:`BeamReadout` is the one implementation of

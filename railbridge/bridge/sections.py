@@ -13,13 +13,13 @@ Pure numpy, no Exudyn. Every result is a linear reading of the deck's state (:cl
   nodal values.
 
 So each reading is a row over the global DOFs for the displacements (``U``), velocities (``V``) and
-accelerations (``A``), a constant (the self weight) and the moving loads on its elements; one
+accelerations (``A``), plus a constant (the self weight) and the moving loads on its elements. One
 matrix product reads many results at every step, from full histories (the FE bridge) or from
 modal coordinates (the modal bridge: ``U Phi q``, ``U R f`` for the static correction, ...).
 
-Sign convention of the section forces (one convention for all six): the stress resultant on the
-face of the section whose outward normal is +x, i.e. the force and moment that the part of the
-deck beyond the section (larger x) exerts on the part before it, in global axes as vectors:
+Sign convention of the section forces, one for all six: the stress resultant on the face of the
+section whose outward normal is +x. That is the force and moment that the part of the deck beyond
+the section (larger x) exerts on the part before it, in global axes as vectors:
 
 - N = F_x, positive in tension;
 - Vy = F_y, Vz = F_z, shear forces [N];
@@ -34,11 +34,12 @@ bearing (the paper's negative torsion at quarter span with the cars at 9 m and 3
 
 At a node between two elements the value is taken on the side before the node (``side="left"``,
 the element on the left: x^-; node 1 has only the element on its right) or after it
-(``side="right"``); moments agree on both sides, shear forces jump by a load on the node. Inside
-an element the section forces are interpolated linearly between the element's two end values:
-exact for an unloaded element in statics, off by the kink under a point load inside the element
-or the parabolic part of the self-weight moment (q l^2 / 8, about 3.4 kN m on the paper's 0.5 m
-elements): put the sections of interest on nodes.
+(``side="right"``); moments agree on both sides, shear forces jump by a load on the node.
+
+Inside an element the section forces are interpolated linearly between the element's two end
+values. That is exact for an unloaded element in statics. It misses the kink under a point load
+inside the element and the parabolic part of the self-weight moment (q l^2 / 8, about 3.4 kN m on
+the paper's 0.5 m elements): put the sections of interest on nodes.
 """
 
 from __future__ import annotations
@@ -525,6 +526,11 @@ def read(
         Instead of ``velocity`` and ``acceleration``: the displacements are a Newmark run's at
         every step, and the damping and inertia terms are the rates of the readings'
         displacement parts (the same numbers to round-off, without the full fields).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_t, n_readings), each reading in its own unit [N, N m, m, m/s^2].
     """
     model = readings.model
     u = _check_history("displacement", displacement, model, "m, rad")
@@ -642,6 +648,16 @@ def quantity_histories(
         Step of the histories [s]; needed for counted accelerations.
     acceleration_cutoff : float, optional
         Frequency up to which accelerations are counted [Hz]; needed for counted accelerations.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        (n_t,) each quantity's history, in its unit.
+
+    Raises
+    ------
+    ParameterError
+        For a counted acceleration without ``time_step`` and ``acceleration_cutoff``.
     """
     out: dict[str, np.ndarray] = {}
     for index, item in enumerate(quantities):
@@ -717,7 +733,22 @@ def displacement_at(
     x: float | Sequence[float] | np.ndarray,
     component: Literal["ux", "uy", "uz", "rx"] = "uz",
 ) -> np.ndarray:
-    """Displacement of the beam axis at sections x, interpolated with the element's shapes
-    (Hermite cubics for uz, with ry = -dw/dx, and uy, with rz = +dv/dx; linear for ux and rx),
-    (n_t, n_sections) [m] (rx: [rad])."""
+    """Displacement of the beam axis at sections x, interpolated with the element's shapes.
+
+    Hermite cubics for uz (with ry = -dw/dx) and for uy (with rz = +dv/dx); linear for ux and rx.
+
+    Parameters
+    ----------
+    model : BeamModel
+    displacement : numpy.ndarray
+        (n_t, n_dofs) global displacements [m, rad].
+    x : float or array_like
+        Track positions on the deck [m].
+    component : {"ux", "uy", "uz", "rx"}
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_t, n_sections) [m]; rx in [rad].
+    """
     return read(Readings.displacements(model, x, component), displacement)

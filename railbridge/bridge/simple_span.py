@@ -1,16 +1,16 @@
 """A simply supported span from its properties, crossed by a train of moving axle loads.
 
 The quick check of EN 1991-2 practice: an Euler-Bernoulli beam defined by its span L, first
-bending frequency n_0, mass per metre m and damping ratio zeta (the same for every mode), its
-modes in closed form (phi_j = sin(j pi x / L), omega_j = j^2 omega_0, modal mass m L / 2;
-Blevins 1979, table 8-1a), the moving forces' modal loads sum_k P_k phi_j(x_k(t)) stepped by
-Newmark's exact recurrence (:func:`railbridge.bridge.modal_passage.newmark_recurrence`).
+bending frequency n_0, mass per metre m and damping ratio zeta, the same for every mode. Its
+modes are in closed form: phi_j = sin(j pi x / L), omega_j = j^2 omega_0, modal mass m L / 2
+(Blevins 1979, table 8-1a). The moving forces' modal loads sum_k P_k phi_j(x_k(t)) are stepped
+by Newmark's exact recurrence (:func:`railbridge.bridge.modal_passage.newmark_recurrence`).
 
-Modes kept: ``modes = N`` keeps the first N bending modes and nothing else (the literature's
-usual form); ``modes = None`` keeps those up to the frequency of EN 1990 A2.4.4.2.1,
-max(30 Hz, 1.5 n_0, n_3), and adds the static response of the others to the displacement (the
-exact static deflection of the point loads minus that of the kept modes: the mode-acceleration
-method). Accelerations are those of the kept modes.
+Modes kept: ``modes = N`` keeps the first N bending modes and nothing else, the literature's usual
+form. With ``modes = None`` it keeps those up to the frequency of EN 1990 A2.4.4.2.1, max(30 Hz, 1.5
+n_0, n_3), and adds the static response of the others to the displacement: the exact static
+deflection of the point loads minus that of the kept modes (the mode-acceleration method).
+Accelerations are those of the kept modes.
 
 Pure numpy and scipy.
 """
@@ -37,10 +37,10 @@ __all__ = [
 ]
 
 STEPS_PER_PERIOD = 80
-"""Time steps per period of the highest mode kept [-]: Newmark's period error (w h)^2 / 12 is
-5e-4, and a peak read on the step grid at most 1 - cos(pi / 80) = 8e-4 low (at 40 steps the
-peak acceleration of HSLM-A9 at 70 m/s on a 20 m span was 0.66 % from the exact modal
-superposition; at 80, 0.15 %: tests/test_hslm.py)."""
+"""Time steps per period of the highest mode kept [-]. Newmark's period error (w h)^2 / 12 is then
+5e-4, and a peak read on the step grid at most 1 - cos(pi / 80) = 8e-4 low. At 40 steps the peak
+acceleration of HSLM-A9 at 70 m/s on a 20 m span was 0.66 % from the exact modal superposition;
+at 80, 0.15 % (tests/test_hslm.py)."""
 MAXIMUM_MODES = 200
 """The most modes a span keeps [-]."""
 
@@ -143,8 +143,9 @@ class SpanResponse:
 def point_load_deflection(
     x: float, positions: np.ndarray, loads: np.ndarray, span_length: float, stiffness: float
 ) -> np.ndarray:
-    """Static deflection at x of point loads at ``positions`` on a simply supported beam
-    (Timoshenko and Gere 1972, appendix G): for a load P at a, b = L - a, x <= a:
+    """Static deflection at x of point loads at ``positions`` on a simply supported beam.
+
+    Timoshenko and Gere 1972, appendix G: for a load P at a, b = L - a, x <= a, it is
     P b x (L^2 - b^2 - x^2) / (6 L E I), and the mirror for x > a; zero for loads off the span.
 
     Parameters
@@ -155,6 +156,11 @@ def point_load_deflection(
         (..., n_loads) positions [m] and downward loads [N].
     span_length, stiffness : float
         L [m], E I [N m^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        (...,) the downward deflection [m].
     """
     span = span_length
     a = np.asarray(positions, dtype=float)
