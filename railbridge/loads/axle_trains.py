@@ -7,14 +7,15 @@ rule of the standard's figure (:func:`hslm_a`).
 Source of HSLM-A: EN 1991-2:2003, 6.4.6.1.1, Figure 6.12 and Table 6.3 (the universal dynamic
 train HSLM-A; some summaries number it Annex E, Table E.1). The parameters N (intermediate
 coaches), D (coach length), d (bogie axle spacing) and P (point force) below, and the rule, were
-read from open implementations of the standard's tables, not from its printed text; they agree
+read from open implementations of the standard's tables, not from its printed text. They agree
 with the axle lists of UPM's caldintav v3.0 (github.com/khanh-nguyen-gia/caldintav) and of
-SincBridgeDynamics.jl (github.com/antonioaro/SincBridgeDynamics.jl, ``src/TRAIN_MODELS.jl``):
-``tests/test_hslm.py`` compares A1's axles and every train's length with them. The rule: a power
-car with axles at 0, 3, 14 and 17 m, 3.525 m to the end coach's outer bogie (axles d apart),
-N + 1 shared (Jacobs) bogies of two axles d apart with their centres D apart, the first at
-18.7625 + D from the head, and the rear half the mirror image of the front: 2 N + 14 axles over
-37.525 + (N + 2) D m, all of load P.
+SincBridgeDynamics.jl (github.com/antonioaro/SincBridgeDynamics.jl, ``src/TRAIN_MODELS.jl``);
+``tests/test_hslm.py`` compares A1's axles and every train's length with them.
+
+The rule: a power car with axles at 0, 3, 14 and 17 m, then 3.525 m to the end coach's outer bogie
+(axles d apart). Then N + 1 shared (Jacobs) bogies of two axles d apart, their centres D apart,
+the first at 18.7625 + D from the head. The rear half is the mirror image of the front: 2 N + 14
+axles over 37.525 + (N + 2) D m, all of load P.
 
 HSLM-B (:func:`hslm_b`, for simply supported spans under 7 m, EN 1991-2 6.4.6.1.1(2) and Table
 6.4): N point forces of 170 kN at a uniform spacing d. The standard gives N and d as curves
@@ -168,12 +169,21 @@ class AxleTrain:
 
 
 def hslm_a(number_: int) -> AxleTrain:
-    """HSLM-A1 ... A10 (see the module docstring).
+    """HSLM-A1 ... A10 of EN 1991-2 6.4.6.1.1, by the rule of the module docstring.
 
     Parameters
     ----------
     number_ : int
         1 ... 10.
+
+    Returns
+    -------
+    AxleTrain
+
+    Raises
+    ------
+    ParameterError
+        For a number outside 1 ... 10.
     """
     index = integer("number", number_, minimum=1)
     if index not in HSLM_A:
@@ -201,8 +211,10 @@ def hslm_a(number_: int) -> AxleTrain:
 
 
 def hslm_b(number_of_forces: int, spacing: float) -> AxleTrain:
-    """HSLM-B: ``number_of_forces`` point forces of 170 kN, ``spacing`` apart (see the module
-    docstring: N and d are read from the standard's figure for the span).
+    """HSLM-B: ``number_of_forces`` point forces of 170 kN, ``spacing`` apart.
+
+    N and d are read by the caller from the standard's figure for the span (see the module
+    docstring).
 
     Parameters
     ----------
@@ -210,6 +222,10 @@ def hslm_b(number_of_forces: int, spacing: float) -> AxleTrain:
         N [-], >= 1.
     spacing : float
         d [m], > 0.
+
+    Returns
+    -------
+    AxleTrain
     """
     count = integer("HSLM-B number_of_forces", number_of_forces, minimum=1)
     distance = number("HSLM-B spacing", spacing, "m", "positive")
@@ -310,6 +326,14 @@ class AxleGroup(Parameters):
 
 def load_axle_train(name_or_path: str | Path) -> AxleTrain:
     """A train of axle loads from ``models/axle_trains`` by catalogue name, or from a file.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+
+    Returns
+    -------
+    AxleTrain
 
     Raises
     ------

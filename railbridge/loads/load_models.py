@@ -203,6 +203,11 @@ def passage_loads(
         The bridge's step [s].
     time_after : float
         How long the passage is followed after the last load leaves the span [s].
+
+    Returns
+    -------
+    MovingLoads
+        On the bridge's step grid from time 0.
     """
     time_step = number("time_step", time_step, "s", "positive")
     time_after = number("time_after", time_after, "s", "non_negative")
@@ -285,6 +290,11 @@ def static_loads(
         Height above the beam axis of the loads' point of application [m].
     lateral_load_height : float
         Height of the lateral force above the beam axis [m]: its torque is -h F_y.
+
+    Returns
+    -------
+    MovingLoads
+        One row per position, at the pseudo-times (positions - positions[0]) / (1 m/s).
     """
     vehicle = train.vehicle
     heights = (load_height, lateral_load_height)

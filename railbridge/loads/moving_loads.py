@@ -1,11 +1,11 @@
 """Moving loads on the deck and their nodal equivalents on the beam (pure numpy, no Exudyn).
 
-A :class:`MovingLoads` holds, for each load (a car's condensed loads, or one axle force), its
-position along the span, its lateral eccentricity, its height above the beam axis and the five
-condensed loads of :data:`railbridge.loads.condensation.CONDENSED_LOADS` at each time.
+A :class:`MovingLoads` holds each load at each time: a car's condensed loads, or one axle force.
+For each it holds the position along the span, the lateral eccentricity, the height above the beam
+axis and the five condensed loads of :data:`railbridge.loads.condensation.CONDENSED_LOADS`.
 :func:`nodal_loads` turns them into a history of global nodal load vectors on the 6-DOF beam nodes
-of a :class:`railbridge.bridge.beam.BeamModel`, with either the paper's scheme (each load on the
-node nearest to it) or work-equivalent (consistent) loads on the two nodes of the element the load
+of a :class:`railbridge.bridge.beam.BeamModel`. It uses either the paper's scheme, each load on the
+node nearest to it, or work-equivalent (consistent) loads on the two nodes of the element the load
 is on.
 
 Sign convention: global axes, x along the span from node 1, y to the left, z up; loads are those
@@ -566,14 +566,14 @@ def nodal_loads(
     height above the beam axis. Then:
 
     ``"consistent"`` (default)
-        work-equivalent loads on the two nodes of the element the load is on (for x exactly at
-        an interior node, the element to its right; the result is the same nodal force):
-        Hermite cubic shape functions for the transverse forces (Fz on uz and ry, Fy on uy and
-        rz, with ry = -dw/dx and rz = +dv/dx as in the element matrices), their derivatives for
-        the bending moments My and Mz, linear shape functions for the torsion moment.
+        Work-equivalent loads on the two nodes of the element the load is on; for x exactly at
+        an interior node, the element to its right (the same nodal force). Hermite cubic shape
+        functions carry the transverse forces: Fz on uz and ry, Fy on uy and rz, with
+        ry = -dw/dx and rz = +dv/dx as in the element matrices. Their derivatives carry the
+        bending moments My and Mz, linear shape functions the torsion moment.
     ``"node"`` (the paper's)
-        the whole load (force and moment, not shifted) on the node the load is over, the node
-        nearest to it; a load exactly half-way between two nodes goes to the node ahead of it
+        The whole load (force and moment, not shifted) on the node the load is over, the node
+        nearest to it. A load exactly half-way between two nodes goes to the node ahead of it
         (larger x).
 
     A load at x < 0 or x > L (off the span) gives nothing; at x = 0 or x = L it goes to the

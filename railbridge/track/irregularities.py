@@ -8,7 +8,7 @@ under a thin layer of frozen value objects and the loader of ``models/irregulari
   lambda = 2 l / n, l the length with irregularities and n the number of half waves in it. (The
   paper prints "2 pi x / V"; it is a misprint for 2 pi x / lambda.)
 - Wheel notch, the paper's Eq. 2 (after Correa): r(x) = (a / 2) (1 - cos(2 pi (x - k A - B) / b))
-  for B + k A <= x <= B + k A + b, k = 0, 1, 2, ..., and 0 elsewhere, including x < B.
+  for B + k A <= x <= B + k A + b, k = 0, 1, 2, ... It is 0 elsewhere, including x < B.
 
 Coordinates and signs
 ---------------------
@@ -596,10 +596,19 @@ def load_irregularities(name_or_path: str | Path) -> IrregularitySet:
     """Load an irregularity file by catalogue name (``"paper-n5"``) or by path.
 
     The file has a ``[meta]`` table and any number of ``[[undulation]]``, ``[[notch]]``,
-    ``[[random]]`` and ``[[profile]]`` entries (see :class:`Undulation`, :class:`Notch`,
-    :class:`RandomTrack` and :class:`MeasuredProfile` for their keys; a spectrum's or a
-    profile's CSV file is relative to the irregularity file, and a profile is read and checked
-    here); none of any is a perfect track and wheels.
+    ``[[random]]`` and ``[[profile]]`` entries; none of any is a perfect track and wheels.
+    :class:`Undulation`, :class:`Notch`, :class:`RandomTrack` and :class:`MeasuredProfile` give
+    their keys. A spectrum's or a profile's CSV file is relative to the irregularity file; a
+    profile is read and checked here.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``models/irregularities/`` or a TOML file.
+
+    Returns
+    -------
+    IrregularitySet
 
     Raises
     ------

@@ -17,30 +17,41 @@ Each rail (the sign conventions of :mod:`railbridge.track.irregularities`: up an
 The spectra, each with its source:
 
 - **FRA track classes 1-6** (:func:`fra_spectrum`): A. Hamid and T.-L. Yang, *Analytical
-  descriptions of track geometry variations*, Transportation Research Record 838, 1981; the
-  form and table of V. K. Garg and R. V. Dukkipati, *Dynamics of Railway Vehicle Systems*,
-  Academic Press, 1984, ch. 11:
-  S_p = k A_v Oc^2 / (O^2 (O^2 + Oc^2)), S_a = k A_a Oc^2 / (O^2 (O^2 + Oc^2)),
-  S_c = 4 k A_v Oc^2 / ((O^2 + Oc^2)(O^2 + Os^2)) (a height difference), k = 0.25, in
-  cm^2/(rad/m) with A in cm^2 rad/m and O in rad/m: **multiplied by 1e-4 here to m^2/(rad/m)**
-  (the classic factor-1e4 trap), one-sided (the usual reading: the samples' amplitudes
-  sqrt(2 S dOmega)). The gauge has no spectrum of its own in these tables: S_g = S_c, the
-  convention of the textbooks that use them (an assumption, said so).
-- **German low- and high-interference spectra** (:func:`german_spectrum`, the usual reading of
-  the DB spectra for high-speed lines; W. Zhai, *Vehicle-Track Coupled Dynamics*, Springer,
-  2020, sec. 3.3): S_p = A_v Oc^2 / ((O^2 + Or^2)(O^2 + Oc^2)), S_a the same with A_a,
-  S_c = (A_v / b^2) Oc^2 O^2 / ((O^2 + Or^2)(O^2 + Oc^2)(O^2 + Os^2)) as the angle of the
-  track's plane [rad^2/(rad/m)], b = 0.75 m half the distance of the rails' contact points, here
-  as the height difference 2 b x angle (times 4 b^2), S_g = A_g Oc^2 O^2 / ((O^2 + Or^2)
-  (O^2 + Oc^2)(O^2 + Os^2)); in m^2/(rad/m), one-sided.
+  descriptions of track geometry variations*, Transportation Research Record 838, 1981. The
+  form and table are those of V. K. Garg and R. V. Dukkipati, *Dynamics of Railway Vehicle
+  Systems*, Academic Press, 1984, ch. 11::
+
+      S_p = k A_v Oc^2 / (O^2 (O^2 + Oc^2))
+      S_a = k A_a Oc^2 / (O^2 (O^2 + Oc^2))
+      S_c = 4 k A_v Oc^2 / ((O^2 + Oc^2)(O^2 + Os^2))      (a height difference)
+
+  with k = 0.25, in cm^2/(rad/m) for A in cm^2 rad/m and O in rad/m. They are **multiplied by
+  1e-4 here to m^2/(rad/m)**, the classic factor-1e4 trap. They are one-sided, the usual
+  reading: the samples' amplitudes are sqrt(2 S dOmega). The gauge has no spectrum of its own
+  in these tables: S_g = S_c, the convention of the textbooks that use them (an assumption,
+  said so).
+- **German low- and high-interference spectra** (:func:`german_spectrum`), the usual reading of
+  the DB spectra for high-speed lines (W. Zhai, *Vehicle-Track Coupled Dynamics*, Springer,
+  2020, sec. 3.3)::
+
+      S_p = A_v Oc^2 / ((O^2 + Or^2)(O^2 + Oc^2)),      S_a the same with A_a
+      S_c = (A_v / b^2) Oc^2 O^2 / ((O^2 + Or^2)(O^2 + Oc^2)(O^2 + Os^2))
+      S_g = A_g Oc^2 O^2 / ((O^2 + Or^2)(O^2 + Oc^2)(O^2 + Os^2))
+
+  in m^2/(rad/m), one-sided. S_c is the angle of the track's plane [rad^2/(rad/m)], with
+  b = 0.75 m half the distance of the rails' contact points; here it is taken as the height
+  difference 2 b x angle (times 4 b^2).
 - **A user spectrum** (:func:`csv_spectrum`): a CSV file of spatial frequency and one-sided PSD
   of each component, its units in the header, interpolated log-log.
 
 Samples (:func:`sample_track`) by spectral representation (M. Shinozuka and C.-M. Jan, J. Sound
-Vib. 25, 1972): r(x) = sum_k sqrt(2 S(O_k) dO) cos(O_k x + phi_k) over the band's frequencies,
-O_k on the grid of a discrete Fourier transform of the sample's length, phi_k uniform random from
-the seed; evaluated at once by an inverse FFT on a grid a fortieth of the shortest wavelength and
-read between its points linearly.
+Vib. 25, 1972)::
+
+    r(x) = sum_k sqrt(2 S(O_k) dO) cos(O_k x + phi_k)
+
+over the band's frequencies, O_k on the grid of a discrete Fourier transform of the sample's
+length, phi_k uniform random from the seed. The sum is evaluated at once by an inverse FFT on a
+grid a fortieth of the shortest wavelength, and read between its points linearly.
 """
 
 from __future__ import annotations
@@ -211,11 +222,20 @@ PSD_UNITS = {
 
 
 def csv_spectrum(path: str | Path) -> TrackSpectrum:
-    """A user spectrum from a CSV file: a header row ``frequency [UNIT], vertical profile
-    [UNIT], alignment [UNIT], cross level [UNIT], gauge [UNIT]`` (units of
-    :data:`FREQUENCY_UNITS` and :data:`PSD_UNITS`; a component may be left out, then it is
-    zero), then rows of increasing positive frequency and one-sided PSD >= 0; interpolated
-    log-log between the rows, zero outside them.
+    """A user spectrum from a CSV file, interpolated log-log between its rows, zero outside them.
+
+    A header row ``frequency [UNIT], vertical profile [UNIT], alignment [UNIT], cross level
+    [UNIT], gauge [UNIT]``, the units of :data:`FREQUENCY_UNITS` and :data:`PSD_UNITS`. A
+    component may be left out; it is then zero. Then rows of increasing positive frequency and
+    one-sided PSD >= 0.
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    TrackSpectrum
 
     Raises
     ------
@@ -284,7 +304,23 @@ SPECTRA = tuple(f"fra-{k}" for k in FRA_CLASSES) + ("german-low", "german-high")
 
 
 def spectrum(name: str) -> TrackSpectrum:
-    """A bundled spectrum by name (:data:`SPECTRA`), or a CSV file's (a path ending .csv)."""
+    """A bundled spectrum by name, or a CSV file's.
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`SPECTRA` (``"fra-1"`` ... ``"fra-6"``, ``"german-low"``,
+        ``"german-high"``) or a path ending ``.csv`` (:func:`csv_spectrum`).
+
+    Returns
+    -------
+    TrackSpectrum
+
+    Raises
+    ------
+    ParameterError
+        For an unknown name.
+    """
     if name.startswith("fra-") and name[4:].isdigit():
         return fra_spectrum(int(name[4:]))
     if name.startswith("german-"):
@@ -424,10 +460,19 @@ def sample_track(
     length : float
         Of the sample [m]; at least the longest wavelength.
     seed : int
-        Of ``numpy.random.default_rng``: the same seed, the same sample. The four components
-        have independent phases.
+        Of ``numpy.random.default_rng``, >= 0: the same seed, the same sample. The four
+        components have independent phases.
     start : float
         Track position of the sample's first point [m].
+
+    Returns
+    -------
+    TrackSample
+
+    Raises
+    ------
+    ParameterError
+        For a bad band, a sample shorter than the longest wavelength, or a bad seed.
     """
     shortest, longest = _check_band(band)
     if not (isinstance(length, int | float) and math.isfinite(length) and length >= longest):
@@ -460,9 +505,9 @@ def sample_track(
 
 
 WELCH_SEGMENT = 16
-"""Welch segments of :func:`estimated_psd`, in longest wavelengths of the band [-]: the
+"""Welch segments of :func:`estimated_psd`, in longest wavelengths of the band [-]. The
 resolution 2 pi / (16 lambda_max) puts eight bins in the band's lowest octave, where the
-sample's spectrum ends; with four, the window's leakage across that edge takes 17 % of the
+sample's spectrum ends. With four, the window's leakage across that edge takes 17 % of the
 lowest octave's variance (the FRA class 5 profile)."""
 
 
