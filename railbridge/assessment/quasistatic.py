@@ -31,22 +31,25 @@ Lateral (nosing) force
     ``lateral_fraction`` times the heaviest static axle load, once per car, horizontal, normal to
     the track, in the direction ``lateral_direction`` (+1: to the left, +y). Condensed model: at
     the car's centre of gravity. Wheel model: shared equally by the car's wheels, so that its
-    resultant and its position along the track are those of the condensed model. Its height
-    ``lateral_load_height`` above the beam axis sets its torque -h F_y; by default it acts at the
-    top of the rail (where NBR 7187 puts it): in the condensed model the rail lies the centre of
-    gravity's height below the loads' point (``load_height - z_cg``), which is the roll moment
-    z_cg F_y the paper's condensation at the centre of gravity gives; in the wheel model the rail
-    is at ``load_height`` itself. The code's force acts either way; which way is unfavourable for
-    the torsion depends on its lever: with the default top-of-rail height and ``load_height = 0``
-    the rail lies below the beam axis and -1 (to the right) adds its torque to that of the cars'
-    eccentric weight (track on the left).
+    resultant and its position along the track are those of the condensed model.
+
+    Its height ``lateral_load_height`` above the beam axis sets its torque -h F_y. By default it
+    acts at the top of the rail, where NBR 7187 puts it. In the condensed model the rail lies the
+    centre of gravity's height below the loads' point (``load_height - z_cg``): the roll moment
+    z_cg F_y that the paper's condensation at the centre of gravity gives. In the wheel model the
+    rail is at ``load_height`` itself.
+
+    The code's force acts either way; which way is unfavourable for the torsion depends on its
+    lever. With the default top-of-rail height and ``load_height = 0`` the rail lies below the
+    beam axis, and -1 (to the right) adds its torque to that of the cars' eccentric weight (track
+    on the left).
 
 Sections
     Torsion at quarter span, moments and displacement at mid-span, bearing reactions (the forces
     the bearings exert on the deck, upward positive). The quarter-span section is a node, and in
     the paper's critical position a car stands exactly over it: the torsion jumps there by that
     car's torque. The value kept is on the side *before* the node (``side="left"`` of
-    :func:`railbridge.postprocess.section_forces`), which holds the torque of the car over the
+    :func:`railbridge.bridge.sections.section_forces`), which holds the torque of the car over the
     node on the far-bearing side of the cut: the paper's sign and magnitude. Mid-span moments do
     not jump.
 
@@ -121,10 +124,13 @@ PAPER_CRITICAL_POSITIONS: dict[str, tuple[float, ...]] = {
     "Z reaction node 2": (36.0, 13.5),
 }
 """The positions of the cars' centres of gravity on the 36 m span [m] at which the paper (section
-3) finds each quasi-static maximum, first car first: each car's centre over mid-span for the
-bending moments; 31.5 m and 9.0 m for the torsion; 29.5 m and 7.0 m for the displacement; for the
-reactions "a car over a support", the other car a car length (22.5 m) behind or ahead of it (the
-second position is our reading)."""
+3) finds each quasi-static maximum, first car first.
+
+- The bending moments: each car's centre over mid-span;
+- the torsion: 31.5 m and 9.0 m;
+- the displacement: 29.5 m and 7.0 m;
+- the reactions: "a car over a support", the other car a car length (22.5 m) behind or ahead of
+  it (the second position is our reading)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -388,9 +394,11 @@ def _static_values(
     bridge: Bridge | ImportedBridge, moving: MovingLoads, gravity: float, scheme: LoadScheme
 ) -> tuple[dict[str, np.ndarray], dict[str, float]]:
     """The Table 4 quantities under the static loads at every position, and the self weight's
-    share of each: on a modes file, those it carries, from its influence lines where it has
-    them (exact), else by its modes, the self weight zero (not in the modes); on our beam, one
-    factorisation, a solve per position."""
+    share of each.
+
+    On a modes file, those it carries: from its influence lines where it has them (exact), else
+    by its modes, the self weight zero (not in the modes). On our beam, one factorisation and a
+    solve per position."""
     if isinstance(bridge, ImportedBridge):
         train_values = imported_histories(
             static_imported_response(bridge.deck, moving), TABLE4, acceleration_cutoff=math.inf
@@ -444,9 +452,9 @@ def quasi_static_analysis(
 
     Parameters
     ----------
-    bridge : railbridge.parameters.Bridge
+    bridge : Bridge or ImportedBridge
         The deck.
-    train : railbridge.parameters.Train
+    train : Train
         The train.
     impact_coefficient : float
         Factor on the vertical static loads, >= 1 [-] (e.g.
@@ -477,6 +485,11 @@ def quasi_static_analysis(
     -------
     QuasiStaticResult
         Every quantity at every position, with the self weight, and their extremes.
+
+    Raises
+    ------
+    ParameterError
+        An argument outside its range, named with its value and unit.
     """
     _check_common(bridge, train, gravity, load_model, load_height, position_step, scheme)
     factor, fraction = _checked_code_loads(impact_coefficient, lateral_fraction, lateral_direction)

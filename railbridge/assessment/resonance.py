@@ -21,8 +21,21 @@ __all__ = ["interaction_frequencies", "nearest_mode", "passage_resonance"]
 def nearest_mode(
     frequency: float, frequencies: Sequence[float], labels: Sequence[str]
 ) -> dict[str, Any]:
-    """The mode whose frequency is nearest to ``frequency`` [Hz]: number (1-based), label,
-    frequency and relative distance."""
+    """The mode whose frequency is nearest to ``frequency``.
+
+    Parameters
+    ----------
+    frequency : float
+        [Hz].
+    frequencies, labels : sequence
+        The modes' frequencies [Hz] and names.
+
+    Returns
+    -------
+    dict
+        ``mode`` (1-based), ``label``, ``frequency_hz`` and ``relative_distance``
+        (frequency - mode's) / mode's [-].
+    """
     values = np.asarray(frequencies, dtype=float)
     index = int(np.argmin(np.abs(values - frequency)))
     return {
@@ -50,6 +63,11 @@ def interaction_frequencies(
         The car's modes.
     bridge_frequencies, bridge_labels : sequence, optional
         The bridge's natural frequencies [Hz] and their names.
+
+    Returns
+    -------
+    list of dict
+        One row per signal: its dominant frequency [Hz] and amplitude, the nearest modes.
     """
     signals = dict(zip(CONDENSED_LOADS, run.condensed_loads().T, strict=True))
     for i, name in enumerate(run.wheel_names):
@@ -101,6 +119,17 @@ def passage_resonance(
         The bridge's natural frequencies [Hz] and their names.
     harmonics : int
         Harmonics k = 1 .. harmonics considered [-].
+
+    Returns
+    -------
+    dict
+        The passage frequency V / d, the harmonic k and its frequency [Hz], the nearest mode
+        (number, label, frequency [Hz]) and the relative distance [-].
+
+    Raises
+    ------
+    ParameterError
+        For a speed or a car spacing that is not positive.
     """
     if not speed > 0:
         raise ParameterError(f"speed must be > 0 [m/s], got {speed}")

@@ -107,7 +107,7 @@ def bridge_rayleigh(bridge: Bridge, modes: BeamModes | None = None) -> RayleighD
 
     Parameters
     ----------
-    bridge : railbridge.parameters.Bridge
+    bridge : Bridge
         Its ``damping`` gives the ratio and either the two reference frequencies
         (``reference = "frequencies"``) or two 1-based mode numbers of our own model
         (``reference = "modes"``).
@@ -118,6 +118,11 @@ def bridge_rayleigh(bridge: Bridge, modes: BeamModes | None = None) -> RayleighD
     -------
     RayleighDamping
         (alpha [1/s], beta [s]).
+
+    Raises
+    ------
+    ParameterError
+        For no beam bridge, no modes with ``reference = "modes"``, or a mode number beyond them.
     """
     if not isinstance(bridge, Bridge):
         raise ParameterError(f"bridge must be a railbridge Bridge, got {type(bridge).__name__}")

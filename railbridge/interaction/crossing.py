@@ -16,13 +16,14 @@ iteration converges to the coupled solution.
 vertical ground constraint replaced by the coupling constraint (the lateral and longitudinal ones
 stay on ground: the deck's lateral motion is not fed back). It enters with its front wheel at
 x = 0 at t = 0 in static equilibrium on the rigid track before the deck (settled there), the deck
-at rest; the run ends ``time_after`` after its last wheel leaves. With ``irregularities``, each
-wheel reads its rail at its own track position (x along the deck, 0 at the first bearing): the
-vertical irregularity minus its car's notch on that wheel into the coupling's offset, the lateral
-one into its lateral ground constraint (the rigid-deck run's "wheel" sampling); the car settles at
-rest on the profile where its wheels start. Where an input has a kink (a wheel entering or leaving
-the deck, an undulation's start) the contact force jumps, and the multipliers smear the jump over
-a few steps.
+at rest; the run ends ``time_after`` after its last wheel leaves.
+
+With ``irregularities``, each wheel reads its rail at its own track position (x along the deck, 0 at
+the first bearing), the rigid-deck run's "wheel" sampling. The vertical irregularity minus its car's
+notch on that wheel goes into the coupling's offset, the lateral one into its lateral ground
+constraint. The car settles at rest on the profile where its wheels start. Where an input has a kink
+(a wheel entering or leaving the deck, an undulation's start) the contact force jumps, and the
+multipliers smear the jump over a few steps.
 """
 
 from __future__ import annotations
@@ -120,8 +121,9 @@ def coupled_crossing(
     time_after: float = 0.0,
     irregularities: IrregularitySet | None = None,
 ) -> CoupledCrossing:
-    """Any registered vehicle, or a whole train of them, crossing a deck on its modes, solved
-    together (Exudyn): every car on the deck at the same time in one system.
+    """A vehicle or a train crossing a deck on its modes, solved together with it in Exudyn.
+
+    Any registered vehicle type; every car is on the deck at the same time in one system.
 
     The vehicle is built, enters and reads its rails as the module docstring says.
 
@@ -339,10 +341,12 @@ def _solve_crossing(
     time_step: float,
     steps: int,
 ) -> dict[str, np.ndarray]:
-    """Assemble, settle every car on the rigid track before the deck (on the rails' profile
-    where the wheels start, with ``set_inputs``), and step the crossing of ``duration`` [s] at
-    ``speed`` [m/s], ``steps`` of ``time_step`` [s], each step's pre-step function moving the
-    couplings' rows (and the rails' inputs) with the wheels; the sensors' histories."""
+    """Assemble, settle and step a crossing; returns the sensors' histories.
+
+    Every car settles on the rigid track before the deck, on the rails' profile where the wheels
+    start (``set_inputs``). The crossing of ``duration`` [s] at ``speed`` [m/s] is ``steps`` of
+    ``time_step`` [s]; each step's pre-step function moves the couplings' rows (and the rails'
+    inputs) with the wheels."""
     shift = wheels.local_x - wheels.front
 
     def pre_step(main_system: object, t: float) -> bool:

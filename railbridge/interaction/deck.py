@@ -40,10 +40,10 @@ accuracy (no numerical damping of the benchmark's undamped beam)."""
 
 CONSTRAINT_SPECTRAL_RADIUS = 0.9
 """Spectral radius of :func:`coupled_crossing`, whose contact forces are the constraints'
-Lagrange multipliers [-]: at 1 (the trapezoidal rule) an index-3 multiplier oscillates from step
-to step (the paper's car on its bridge: 11 % of the contact force's dynamic range from the
-independent solution, the deflection and the carbody's acceleration within 1.4e-5 all the same);
-at 0.9, 1.9 %, and the deflection and acceleration as before."""
+Lagrange multipliers [-]. At 1 (the trapezoidal rule) an index-3 multiplier oscillates from step
+to step. On the paper's car and bridge that put the contact force 11 % of its dynamic range from
+the independent solution, the deflection and the carbody's acceleration within 1.4e-5 all the
+same. At 0.9 it is 1.9 %, the deflection and acceleration as before."""
 
 STEPS_PER_PERIOD = 100
 """Default steps per period of the highest mode kept and of the vehicle [-]."""
@@ -106,8 +106,23 @@ class ModalDeck:
 
 
 def closed_form_deck(beam: SimpleSpan, modes: int, nodes: int = 201) -> ModalDeck:
-    """The simply supported beam's closed-form modes, sin(j pi x / L), sampled at ``nodes``
-    points (their slopes with them, so the Hermite interpolation is of fourth order)."""
+    """The simply supported beam's closed-form modes, sin(j pi x / L), as a modal deck.
+
+    The shapes are sampled at ``nodes`` points with their slopes, so that the Hermite
+    interpolation between them is of fourth order.
+
+    Parameters
+    ----------
+    beam : SimpleSpan
+    modes : int
+        How many bending modes [-].
+    nodes : int
+        Sample points along the span [-].
+
+    Returns
+    -------
+    ModalDeck
+    """
     x = np.linspace(0.0, beam.span_length, nodes)
     omega = beam.angular_frequencies(modes)
     j = np.arange(1, modes + 1) * math.pi / beam.span_length
@@ -131,9 +146,23 @@ def beam_deck(
     damping: RayleighDamping | tuple[float, float] | None = None,
     families: tuple[str, ...] | None = ("vertical bending", "torsion"),
 ) -> ModalDeck:
-    """A railbridge beam's modes (mass-normalised, from the FE beam) up to the cutoff, of the
-    given families (the vertical ones and the twist that an eccentric track feels, by
-    default); Rayleigh damping alpha + beta omega^2 per mode."""
+    """A railbridge beam's mass-normalised modes up to the cutoff, as a modal deck.
+
+    Parameters
+    ----------
+    model : BeamModel
+    cutoff_frequency : float
+        Highest mode kept [Hz].
+    damping : RayleighDamping or (alpha, beta), optional
+        Rayleigh damping, alpha + beta omega^2 per mode; None: undamped.
+    families : tuple of str or None
+        The mode families kept; by default the vertical ones and the twist that an eccentric
+        track feels. None: every mode.
+
+    Returns
+    -------
+    ModalDeck
+    """
     basis = modal_basis(model, float(cutoff_frequency), families)
     shapes = basis.modes.shapes
     omega = basis.omega

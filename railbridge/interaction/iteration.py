@@ -133,13 +133,15 @@ def deck_motion(
 ) -> np.ndarray:
     """The deck's motion under every wheel of a train, (n_t, n_inputs, n_cars) [m].
 
-    Per car and input of its linear model (:attr:`railbridge.vehicles.linear.LinearVehicle.
-    inputs`, (wheel, "y" | "z")), at the response's steps: the displacement of the rail point
-    at the wheel's track position x and lateral position y (the track's eccentricity + the
-    wheel's y) and ``height`` above the beam axis (where the loads act), from the nodes' DOFs
-    (Hermite cubics for uz and uy, the twist linear): vertical uz + y rx, lateral uy - height
-    rx; zero off the deck. The motion since t = 0 (the deck at rest under its own weight then:
-    its self-weight deflection is there before the train comes, and the rails are laid on it).
+    Per car and input of its linear model
+    (:attr:`railbridge.vehicles.linear.LinearVehicle.inputs`, (wheel, "y" | "z")), at the
+    response's steps. It is the displacement of the rail point at the wheel's track position x,
+    lateral position y (the track's eccentricity + the wheel's y) and ``height`` above the beam
+    axis, where the loads act. It comes from the nodes' DOFs (Hermite cubics for uz and uy, the
+    twist linear): vertical uz + y rx, lateral uy - height rx; zero off the deck.
+
+    The motion is that since t = 0, when the deck is at rest under its own weight: its
+    self-weight deflection is there before the train comes, and the rails are laid on it.
 
     Parameters
     ----------
@@ -227,6 +229,9 @@ def coupled_train_run(
     """The cars on the deflecting deck: each car's rigid-deck run plus its linear model's
     response to the deck's motion under its wheels (superposition: the paper's linear car).
 
+    The increments, on the bridge's steps, are interpolated at each run's car positions (held at
+    their last value beyond the bridge's window).
+
     Parameters
     ----------
     uncoupled : TrainRun
@@ -238,8 +243,9 @@ def coupled_train_run(
     time_step : float
         [s] between them.
 
-    The increments, on the bridge's steps, are interpolated at each run's car positions (held at
-    their last value beyond the bridge's window).
+    Returns
+    -------
+    TrainRun
     """
     train = uncoupled.train
     linear = linear_vehicle(train.vehicle)
@@ -301,13 +307,13 @@ def couple_train(
     maximum_iterations: int = MAXIMUM_ITERATIONS,
     coarse_solve: Callable[[TrainRun], Any] | None = None,
 ) -> Coupling:
-    """The train's passage coupled to the deck, by fixed-point iteration on the deck's motion
-    under the wheels (with Anderson's acceleration), from the uncoupled passage.
+    """The train's passage coupled to the deck, by fixed-point iteration from the uncoupled one.
 
-    Each iteration: the deck's motion under every wheel (:func:`deck_motion`) into the cars'
-    linear model (:func:`coupled_train_run`), their loads onto the bridge (``solve``), until
-    the motion changes by less than ``tolerance`` of its largest value: the coupled solution
-    of the two discretised models, the wheels held on the deflected rails.
+    The iteration is on the deck's motion under the wheels, with Anderson's acceleration. Each
+    iteration feeds the deck's motion under every wheel (:func:`deck_motion`) into the cars'
+    linear model (:func:`coupled_train_run`) and their loads onto the bridge (``solve``). It
+    stops when the motion changes by less than ``tolerance`` of its largest value: the coupled
+    solution of the two discretised models, the wheels held on the deflected rails.
 
     Parameters
     ----------
@@ -327,6 +333,10 @@ def couple_train(
     coarse_solve : callable, optional
         A cheaper solver of the same bridge on the same steps (the modal bridge beside the FE
         one): the iteration converges on it first, then goes on with ``solve``.
+
+    Returns
+    -------
+    Coupling
 
     Raises
     ------
