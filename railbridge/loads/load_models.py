@@ -144,9 +144,11 @@ def car_loads(
 
 def moving_average(values: np.ndarray, window: int) -> np.ndarray:
     """Moving average of a 1-D signal over ``window`` samples (impulse-preserving), the ends
-    extended by their values: ``scipy.ndimage.uniform_filter1d(values, window,
-    mode="nearest")``'s window (samples i - window // 2 ... i + (window - 1) // 2; the tests
-    compare the two to round-off), without importing scipy.ndimage (0.1 s) in every run."""
+    extended by their values.
+
+    The window of ``scipy.ndimage.uniform_filter1d(values, window, mode="nearest")``: samples
+    i - window // 2 ... i + (window - 1) // 2 (the tests compare the two to round-off), without
+    importing scipy.ndimage, slow to import, in every run."""
     values = np.asarray(values, dtype=float)
     if window <= 1:
         return values

@@ -38,8 +38,8 @@ DPI = 120
 
 
 PNG_COMPRESSION = 1
-"""zlib level of the PNG files [-]: the fastest (level 6, the default, took a third of a
-figure's time in the encoder; the files are about 1.5 times larger)."""
+"""zlib level of the PNG files [-]: the fastest. Level 6, zlib's default, spends a large share of
+a figure's time in the encoder; the files are about 1.5 times larger at level 1."""
 
 
 def save_figure(figure: Figure, path: str | Path) -> Path:
@@ -47,8 +47,7 @@ def save_figure(figure: Figure, path: str | Path) -> Path:
 
     Drawn by Agg at :data:`DPI` and written as RGB: the figures are opaque (a white face), and
     the alpha channel ``savefig`` writes is a quarter of the data the PNG encoder filters and
-    compresses (measured: the histories' figure 91 ms RGBA against 64 ms RGB, the same
-    pixels)."""
+    compresses, for the same pixels."""
     from matplotlib import __version__ as matplotlib_version
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from PIL import Image, PngImagePlugin

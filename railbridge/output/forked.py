@@ -1,21 +1,21 @@
 """Work of the results folder split between this process and a fork of it.
 
-The ``railbridge`` command draws half of a run's figures in a child process forked from its own
-while it draws the other half and writes the data files: on a 2-core machine the figures of
-``railbridge run paper-n5`` took 0.72-0.76 s one after the other and 0.37-0.42 s split (measured
-with the figure module imported before the fork, as here). Only where that is safe and asked
-for: on Linux (a fork of a process with other threads, the BLAS library's pool, is safe there:
-OpenBLAS shuts its threads down around a fork; macOS's system libraries are not fork-safe) and
-only for the command's own process (:func:`railbridge.cli.console`), never by default in a
-library call, whose process may hold threads of its own (a notebook's, a server's).
+The ``railbridge`` command draws half of a run's figures in a child process forked from its own,
+while it draws the other half and writes the data files: on two cores the figures take about half
+the time. The figure module is imported before the fork, so the child need not import it.
 
-The child inherits the parent's memory copy-on-write; the collector's objects are frozen across
+Only where that is safe and asked for. On Linux a fork of a process with other threads (the BLAS
+library's pool) is safe: OpenBLAS shuts its threads down around a fork; macOS's system libraries
+are not fork-safe. Only for the command's own process (:func:`railbridge.cli.console`), never by
+default in a library call, whose process may hold threads of its own (a notebook's, a server's).
+
+The child inherits the parent's memory copy-on-write. The collector's objects are frozen across
 the fork (:func:`gc.freeze`, unless the caller froze its own) so that the child's collections do
 not touch, and so copy, the parent's pages. The child sends its results, or its exception with
-its traceback as a note, back through a pipe and ends with :func:`os._exit` whatever happens
-(its own output flushed; no exit handlers of the parent, none of the parent's code after the
-fork); an exception in the parent kills the child before it propagates, so that nothing writes
-into a folder that is being removed.
+its traceback as a note, back through a pipe. It ends with :func:`os._exit` whatever happens: its
+own output flushed, no exit handlers of the parent, none of the parent's code after the fork. An
+exception in the parent kills the child before it propagates, so that nothing writes into a
+folder that is being removed.
 """
 
 from __future__ import annotations
@@ -57,8 +57,8 @@ def in_two_processes(
     ------
     Exception
         The first job's exception: here's as raised, there's as the child raised it (an
-        ``OSError`` keeps its errno and file name; the child's traceback in a note), or a
-        ``RuntimeError`` naming it when it cannot be carried over (an exception that does not
+        ``OSError`` keeps its errno and file name; the child's traceback in a note). A
+        ``RuntimeError`` names it when it cannot be carried over (an exception that does not
         pickle and unpickle), or when the child ended without its whole answer (killed).
     """
     if not (fork and there and can_fork()):

@@ -286,9 +286,8 @@ def _figure_jobs(run: Any, folder: Path, report: bool) -> dict[str, Any]:
 
 
 FORKED_FIGURES = ("car_loads.png", "envelopes.png")
-"""The figures a forked child draws when :func:`write_results` splits the work (``fork``):
-about half of the figures' time (on paper-n5 0.20 and 0.11 s, against 0.20 s for the histories
-and 0.08 s for the amplification beside the data files and the report)."""
+"""The figures a forked child draws when :func:`write_results` splits the work (``fork``): about
+half of the figures' drawing, the other half drawn here beside the data files and the report."""
 
 
 def write_results(
@@ -310,6 +309,11 @@ def write_results(
         Draw some of the figures (:data:`FORKED_FIGURES`) in a forked child meanwhile, on Linux
         (:mod:`railbridge.output.forked`; the ``railbridge`` command's process does); the same
         files.
+
+    Returns
+    -------
+    dict
+        The run's summary (what ``summary.json`` holds).
     """
     from .forked import in_two_processes
 
@@ -329,8 +333,15 @@ def write_results(
 
 
 def write_report(run: Any, folder: str | Path, summary: dict[str, Any] | None = None) -> Path:
-    """Write ``report.md`` and ``amplification.png`` (deprecated: :func:`write_results` writes
-    them with the rest of the folder)."""
+    """Write ``report.md`` and ``amplification.png`` into ``folder``; returns the report's path.
+
+    Deprecated: :func:`write_results` writes them with the rest of the folder.
+
+    Warns
+    -----
+    DeprecationWarning
+        Always.
+    """
     warnings.warn(
         "railbridge.write_report is deprecated and will be removed after 0.2: write_results "
         "writes the report with the results folder",

@@ -104,12 +104,12 @@ def compare_table3(
     Returns
     -------
     dict
-        ``"car"`` (with a car): one row per published car mode, ``{"mode", "paper_hz",
-        "model_hz", "label", "paper_label", "relative_difference"}``; ``"bridge"`` (with a
-        bridge): one row per model bridge mode, ``{"mode", "name", "model_hz", "paper_hz",
-        "paper_mode", "relative_difference"}`` (``paper_hz`` where the paper's shell mode is
-        the beam's mode, else None), and ``"bridge_shell_only"``: the paper's shell modes a
-        beam does not have.
+        - ``"car"`` (with a car): one row per published car mode, ``{"mode", "paper_hz",
+          "model_hz", "label", "paper_label", "relative_difference"}``;
+        - ``"bridge"`` (with a bridge): one row per model bridge mode, ``{"mode", "name",
+          "model_hz", "paper_hz", "paper_mode", "relative_difference"}``, ``paper_hz`` where the
+          paper's shell mode is the beam's mode, else None;
+        - ``"bridge_shell_only"``: the paper's shell modes a beam does not have.
 
     Raises
     ------

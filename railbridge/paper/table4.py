@@ -3,11 +3,12 @@
 Orchestration only. The quasi-static column comes from
 :func:`railbridge.assessment.quasi_static_for` on the paper's scenario files, the dynamic columns
 from :func:`railbridge.analysis.run_scenario` on ``paper-n5``, ``paper-n8.7`` and
-``paper-n11.7``, in both load models (condensed, the paper's, and wheel by wheel). The paper gives
-no phase for its undulations, so besides the files' phase (Phi = 0 at the start of the bridge),
-each dynamic case can also be run over ``phases`` equal shifts of all its undulations' phases
-together, and the worst (largest magnitude) of each result over them is reported: the envelope
-over the unknown phase, the same for every case.
+``paper-n11.7``, in both load models (condensed, the paper's, and wheel by wheel).
+
+The paper gives no phase for its undulations. Besides the files' phase (Phi = 0 at the start of
+the bridge), each dynamic case can therefore be run over ``phases`` equal shifts of all its
+undulations' phases together. The worst (largest magnitude) of each result over them is reported:
+the envelope over the unknown phase, the same for every case.
 """
 
 from __future__ import annotations

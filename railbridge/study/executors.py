@@ -2,9 +2,11 @@
 
 Both take the same top-level function and its argument, and yield results as they finish; the
 function is pure (its result depends only on its argument), so a table does not depend on where
-its rows were computed. The local pool starts its processes with ``spawn`` (no fork of a process
-that may hold threads): each worker imports the calling script again, so a script must make its
-call under ``if __name__ == "__main__":`` (Python's "safe importing of the main module",
+its rows were computed.
+
+The local pool starts its processes with ``spawn``, not forking a process that may hold threads.
+Each worker imports the calling script again, so a script must make its call under
+``if __name__ == "__main__":`` (Python's "safe importing of the main module",
 :mod:`multiprocessing`); :class:`LocalPool` refuses a call that is not. Dask is an optional extra
 (``pip install 'railbridge[distributed]'``), imported only when a scheduler address is given.
 """
@@ -44,9 +46,9 @@ START_METHOD = "spawn"
 """How the local pool starts its processes."""
 
 WORKER_ENVIRONMENT = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
-"""One BLAS thread per worker process: the pool's processes already use every core, and two
-processes with the default BLAS threads ran the paper's scenario at 2.9 s each against 1.5 s
-alone (1.5 s each with one thread), measured on this 2-core machine."""
+"""One BLAS thread per worker process: the pool's processes already use every core. With the
+default BLAS threads, two processes each ran the paper's scenario about half as fast as one
+process alone; with one thread each, as fast."""
 
 
 class Pool(Protocol):
@@ -85,12 +87,13 @@ EXIT_ORPHANED = 3
 
 
 def start_worker(parent: int) -> None:
-    """A local pool worker's initializer: :func:`watch_parent`, and the worker's objects frozen
-    (:func:`gc.freeze`) when it exits, so that the interpreter's final collections do not trace
-    them all (as the ``railbridge`` command's own exit, :func:`railbridge.cli.console`): the
-    pool's shutdown waits for its workers to end, measured on a sweep of 12 paper scenarios
-    on 2 processes 0.11-0.14 s, 0.02-0.03 s frozen. Objects left in reference cycles are not
-    finalized at the exit; a worker's results have been sent back before it ends."""
+    """A local pool worker's initializer: :func:`watch_parent`, and :func:`gc.freeze` at exit.
+
+    Frozen, the worker's objects are not traced again by the interpreter's final collections, as
+    at the ``railbridge`` command's own exit (:func:`railbridge.cli.console`). The pool's
+    shutdown waits for its workers to end, so this shortens every study's end. Objects left in
+    reference cycles are not finalized at the exit; a worker's results have been sent back
+    before it ends."""
     watch_parent(parent)
     atexit.register(gc.freeze)
 
@@ -256,10 +259,9 @@ class LocalPool:
 
 
 SCHEDULER_TIMEOUT = 5.0
-"""How long the connection to a Dask scheduler may take [s] (Dask's own default is 30 s): a
-running scheduler answers in milliseconds on a local network and in well under a second across
-the internet, so 5 s leaves a wide margin while a wrong address or a scheduler that is not
-running is told within seconds."""
+"""How long the connection to a Dask scheduler may take [s]; Dask's own default is 30 s. A running
+scheduler answers in well under a second, even across the internet, so 5 s leaves a wide margin.
+A wrong address or a scheduler that is not running is then told within seconds."""
 
 
 def _connect(distributed: Any, address: str) -> Any:

@@ -4,17 +4,18 @@ every maximum over the samples.
 A Monte Carlo study is a sweep (:func:`railbridge.study.sweep`) whose only grid parameter is a
 random track's seed (``irregularities.random[1].seed``): every scenario the same but for its
 sample of the track, each finished one kept in the study store (an interrupted study resumes).
-Over the finished samples, per result column, of the results' **magnitudes** |x| (a maximum
-column holds the signed extreme, negative for a sagging moment: the characteristic value is on
-the unfavourable side, away from zero): the mean, the standard deviation (n - 1), the standard
-error of the mean, and two characteristic values, stated side by side:
+
+The statistics are over the finished samples, per result column, of the results' **magnitudes**
+|x|. A maximum column holds the signed extreme, negative for a sagging moment; the characteristic
+value is on the unfavourable side, away from zero. They are the mean, the standard deviation
+(n - 1), the standard error of the mean, and two characteristic values side by side:
 
 - ``characteristic_normal``: mean + 1.645 sigma, the 95 % fractile of a normal distribution with
   the sample's mean and deviation;
 - ``fractile_95``: the empirical 95 % fractile (numpy's linear interpolation between order
-  statistics), with its distribution-free 90 % confidence interval from the order statistics
-  (the number of samples below the true fractile is binomial, n and 0.95): its upper end needs at
-  least 59 samples (0.95^n <= 0.05), and is None below that.
+  statistics), with its distribution-free 90 % confidence interval from the order statistics.
+  The number of samples below the true fractile is binomial (n and 0.95), so the interval's
+  upper end needs at least 59 samples (0.95^n <= 0.05); it is None below that.
 
 The convergence of the mean and of the normal characteristic value over the number of samples is
 ``monte_carlo.png``; the statistics ``monte_carlo.json``.
@@ -62,7 +63,26 @@ def _binomial_tails(n: int, p: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def sample_statistics(values: np.ndarray) -> dict[str, float | int | None]:
-    """The statistics of one result's magnitudes over the samples (see the module docstring)."""
+    """The statistics of one result's magnitudes over the samples (see the module docstring).
+
+    Parameters
+    ----------
+    values : numpy.ndarray
+        (n_samples,) the result in each sample.
+
+    Returns
+    -------
+    dict
+        ``samples``, ``mean``, ``standard_deviation``, ``standard_error``,
+        ``characteristic_normal``, ``fractile_95`` and its confidence interval
+        ``fractile_95_lower`` and ``fractile_95_upper`` (None where too few samples), in the
+        unit of ``values``; non-finite values are left out.
+
+    Raises
+    ------
+    ParameterError
+        For fewer than 2 finite values.
+    """
     x = np.sort(np.abs(np.asarray(values, dtype=float)))
     x = x[np.isfinite(x)]
     n = int(x.size)
@@ -135,8 +155,26 @@ def _seed_path(spec: StudySpec) -> str:
 def monte_carlo(
     spec_or_path: StudySpec | str | Path, *, output: str | Path, **options: Any
 ) -> MonteCarlo:
-    """Run a Monte Carlo study (the module docstring) and write its table, ``monte_carlo.json``
-    and ``monte_carlo.png`` into ``output``; ``options`` go to :func:`railbridge.study.sweep`."""
+    """Run a Monte Carlo study (see the module docstring) and write its results.
+
+    Parameters
+    ----------
+    spec_or_path : StudySpec or str or Path
+        A study whose only grid parameter is a random track's seed.
+    output : str or Path
+        The folder: the sweep's table, ``monte_carlo.json`` and ``monte_carlo.png``.
+    **options
+        Passed to :func:`railbridge.study.sweep` (processes, scheduler, progress, ...).
+
+    Returns
+    -------
+    MonteCarlo
+
+    Raises
+    ------
+    ParameterError
+        For a study whose grid is not one seed, before any work.
+    """
     spec = as_spec(spec_or_path)
     path = _seed_path(spec)  # refused before any work
     output = Path(output)

@@ -2,9 +2,9 @@
 
 A harmonic rail undulation of n half waves over the length l excites the car at
 f = V n / (2 l) (the paper's Eq. 1 read at x = V t). The map sweeps n at the base scenario's speed
-and V at its n (two sweeps sharing one store of finished scenarios), and gives the positions where
-f meets the car's and the bridge's natural frequencies, n = 2 l f / V and V = 2 l f / n, with the
-paper's three cases (marked at their n, or at the n or V that gives their excitation frequency).
+and V at its n: two sweeps sharing one store of finished scenarios. It gives the positions where
+f meets the car's and the bridge's natural frequencies, n = 2 l f / V and V = 2 l f / n. The
+paper's three cases are marked at their n, or at the n or V that gives their excitation frequency.
 The figures are drawn by :func:`railbridge.output.study_figures.plot_resonance_map`.
 """
 
@@ -42,7 +42,22 @@ MAP_FILE = "resonance_map.json"
 
 
 def excitation_frequency(speed: float, half_waves: float, length: float) -> float:
-    """f = V n / (2 l) [Hz] for speed V [m/s], n half waves [-] over the length l [m]."""
+    """The excitation frequency f = V n / (2 l) of a harmonic undulation [Hz].
+
+    Parameters
+    ----------
+    speed : float
+        V [m/s].
+    half_waves : float
+        n [-].
+    length : float
+        l [m], > 0.
+
+    Returns
+    -------
+    float
+        f [Hz].
+    """
     if not length > 0:
         raise ParameterError(f"length must be > 0 [m], got {length!r}")
     return speed * half_waves / (2.0 * length)

@@ -77,11 +77,11 @@ MEASURES = ("maximum", "amplification", "value")
 magnitude of the table column named ``quantity`` itself (``"bounce force amplitude"``)."""
 
 STUDY_DEFAULTS = {"passage.bridge_model": "modal"}
-"""What a study sets on every scenario unless its [fixed], [grid] or [[list]] sets it: the modal
-bridge, within 0.4 % of the FE bridge on every Table 4 history of the paper's cases and two and a
-half times faster per scenario (0.23-0.31 s against 0.60-1.03 s on paper-n5;
-scripts/benchmark.py measures both). The FE bridge stays the
-reference, one line away: ``passage.bridge_model = "fe"`` in [fixed]."""
+"""What a study sets on every scenario unless its [fixed], [grid] or [[list]] sets it.
+
+The modal bridge, the fast default: within 0.4 % of the FE bridge on every Table 4 history of the
+paper's cases (scripts/benchmark.py measures both). The FE bridge stays the reference, one line
+away: ``passage.bridge_model = "fe"`` in [fixed]."""
 
 SPEC_TABLES = ("meta", "base", "fixed", "grid", "list", "worst", "resonance_map")
 """The top-level tables of a study file."""
@@ -874,7 +874,13 @@ def load_spec(name_or_path: str | Path) -> StudySpec:
 
 
 def as_spec(spec_or_path: StudySpec | str | Path) -> StudySpec:
-    """A study: itself, or loaded from its file or catalogue name."""
+    """A study: itself, or loaded from its file or catalogue name (:func:`load_spec`).
+
+    Raises
+    ------
+    ParameterError
+        For neither a :class:`StudySpec` nor a path, or a file that does not load.
+    """
     if isinstance(spec_or_path, StudySpec):
         return spec_or_path
     if isinstance(spec_or_path, str | Path):

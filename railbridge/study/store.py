@@ -1,12 +1,12 @@
 """The store of finished scenarios: one JSON file per scenario, under a hash of its inputs.
 
-The key of a scenario is the SHA-256 of a canonical JSON text (sorted keys, no whitespace, floats
-in their shortest round-trip form) of everything that enters its computation: the conditions,
+The key of a scenario is the SHA-256 of a canonical JSON text (sorted keys, no whitespace, floats in
+their shortest round-trip form) of everything that enters its computation. That is the conditions,
 the options of the vehicle run and of the passage, the bridge, the train with its vehicle's
-parameters, the irregularities, together with the railbridge and Exudyn versions and the format of
-the records. Names, sources and assumptions (the ``meta`` tables), the model names (a train's
-vehicle name too: its parameters enter instead) and the file path do not enter it: two scenarios
-that compute the same thing share a key.
+parameters and the irregularities, with the railbridge and Exudyn versions and the format of the
+records. Names, sources and assumptions (the ``meta`` tables), the model names (a train's vehicle
+name too: its parameters enter instead) and the file path do not enter it: two scenarios that
+compute the same thing share a key.
 
 Each record is written with :func:`railbridge.io.write_json` (a temporary file renamed onto its
 name), so a record is either complete or absent; an interrupted sweep finds every finished
@@ -101,7 +101,13 @@ def plain_inputs(value: Any) -> Any:
 
 
 def scenario_inputs(scenario: Scenario) -> dict[str, Any]:
-    """Everything that enters a scenario's computation, as plain data (see the module)."""
+    """Everything that enters a scenario's computation, as plain data (see the module docstring).
+
+    Raises
+    ------
+    ParameterError
+        For anything but a :class:`~railbridge.scenario.Scenario`.
+    """
     if not isinstance(scenario, Scenario):
         raise ParameterError(f"scenario must be a Scenario, got {type(scenario).__name__}")
     return {name: _plain(getattr(scenario, name)) for name in SCENARIO_FIELDS}
@@ -113,7 +119,13 @@ def canonical_json(data: Any) -> str:
 
 
 def scenario_key(scenario: Scenario) -> str:
-    """The SHA-256 key of a scenario's inputs with the package versions (hex, 64 characters)."""
+    """The SHA-256 key of a scenario's inputs with the package versions.
+
+    Returns
+    -------
+    str
+        64 hexadecimal characters.
+    """
     document = {
         "format": RECORD_FORMAT,
         "railbridge": __version__,

@@ -5,11 +5,15 @@ built (:func:`~railbridge.study.spec.apply`; an invalid value fails that point o
 hash of its inputs (:func:`~railbridge.study.store.scenario_key`) and, unless its record is
 stored already, run by :func:`evaluate` on a local process pool or a Dask cluster
 (:mod:`railbridge.study.executors`). Each record is stored the moment it arrives, so an
-interrupted sweep started again computes only what is missing. The table holds, per scenario,
-its inputs, the maxima of every result history (largest and smallest too for the paper's Table 4
-quantities), the dynamic amplifications (:func:`amplification_columns`), the dominant frequency
-and amplitude of the five condensed interaction forces of the first car with the nearest car and
-bridge modes, and the undulations' excitation frequencies V / lambda = V n / (2 l).
+interrupted sweep started again computes only what is missing. The table holds, per scenario:
+
+- its inputs;
+- the maxima of every result history (largest and smallest too for the paper's Table 4
+  quantities);
+- the dynamic amplifications (:func:`amplification_columns`);
+- the dominant frequency and amplitude of the five condensed interaction forces of the first car,
+  with the nearest car and bridge modes;
+- the undulations' excitation frequencies V / lambda = V n / (2 l).
 """
 
 from __future__ import annotations

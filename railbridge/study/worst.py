@@ -8,9 +8,9 @@ pool and are stored as they finish (:mod:`railbridge.study.sweep`), so a repeate
 search recomputes nothing. The engine is generic: ``objective`` may be any function of a
 :class:`~railbridge.scenario.Scenario`, in which case no scenario is run during the search.
 
-The optimum is explained by the interaction force behind the result (the bounce force for a
-vertical quantity, the sway force for a lateral one, the roll moment for torsion): its dominant
-frequency beside the car's and the bridge's nearest modes, and the undulations' excitation
+The optimum is explained by the interaction force behind the result: the bounce force for a
+vertical quantity, the sway force for a lateral one, the roll moment for torsion. Its dominant
+frequency is set beside the car's and the bridge's nearest modes, and the undulations' excitation
 frequency f = V n / (2 l). The optimum's scenario is written as a scenario file, with whichever of
 its models differ from the base's, in a ``models/``-like folder, so that ``railbridge run`` reruns
 it.
@@ -420,7 +420,7 @@ class _Abort(RailbridgeError):
 
 def _search(function: Callable[[np.ndarray], float], bounds: Any, **options: Any) -> Any:
     """:func:`scipy.optimize.differential_evolution`, re-raising our errors as they were."""
-    # here: every sweep's worker imports this package, and scipy.optimize takes 0.13 s
+    # here: every sweep's worker imports this package, and scipy.optimize is slow to import
     from scipy.optimize import differential_evolution
 
     def guarded(x: np.ndarray) -> float:

@@ -215,7 +215,7 @@ def _recurrence(step: np.ndarray, forcing: np.ndarray) -> np.ndarray:
         for k in range(steps):
             state[:, k + 1] = step @ state[:, k] + forcing[:, k]
         return state
-    from scipy.signal import lfilter  # here: scipy.signal takes 0.9 s to import
+    from scipy.signal import lfilter  # here: scipy.signal is slow to import
 
     # P is real: of a complex-conjugate pair of eigenvalues one component is the other's
     # conjugate, so the upper one is run and counted twice
