@@ -1,12 +1,15 @@
 """What a scenario will cost, estimated before any work, and refused when it cannot be done.
 
-A mistyped unit can turn a one-second run into one that allocates terabytes (a speed of
-2e-5 m/s instead of km/h, a notch of 5e-8 m, 72 000 elements). :func:`estimate` counts, from
-the scenario's parameters alone (closed forms, no simulation, no eigen-analysis), the steps of
-the cars' rigid-deck runs and of the bridge passage and the memory the largest arrays take;
-:func:`check_estimate` refuses a run whose estimate exceeds the memory limit, naming what drives
-it, and warns when it is large. :func:`estimate_run` takes the models and options it needs;
-:func:`estimate` and :func:`check_budget` take a whole scenario.
+A mistyped unit can turn a short run into one that allocates terabytes (a speed of 2e-5 m/s
+instead of km/h, a notch of 5e-8 m, 72 000 elements).
+
+- :func:`estimate` counts, from the scenario's parameters alone (closed forms, no simulation, no
+  eigen-analysis), the steps of the cars' rigid-deck runs and of the bridge passage and the
+  memory the largest arrays take;
+- :func:`check_estimate` refuses a run whose estimate exceeds the memory limit, naming what
+  drives it, and warns when it is large;
+- :func:`estimate_run` takes the models and options it needs; :func:`estimate` and
+  :func:`check_budget` take a whole scenario.
 
 The estimate follows the chain's own choices (:func:`railbridge.vehicles.rigid_deck.run_time_step`,
 :func:`railbridge.vehicles.train_run.run_extent`, :func:`railbridge.analysis.bridge_time_step`

@@ -262,9 +262,9 @@ def _decaying_basis(
     """exp(-zeta omega t) c(t), exp(-zeta omega t) s(t) and omega_d^2 for the free oscillator.
 
     c and s solve the undamped-like equation c'' = -omega_d^2 c with c(0) = 1, c'(0) = 0,
-    s(0) = 0, s'(0) = 1, omega_d^2 = omega^2 (1 - zeta^2): cos and sin / omega_d when
+    s(0) = 0, s'(0) = 1, omega_d^2 = omega^2 (1 - zeta^2). They are cos and sin / omega_d when
     under-damped, 1 and t when critically damped, cosh and sinh / kappa when over-damped
-    (Rayleigh damping over-damps the high modes); the exponentials are combined so that no
+    (Rayleigh damping over-damps the high modes). The exponentials are combined so that no
     factor overflows.
     """
     decay = zeta * omega
@@ -339,10 +339,10 @@ def moving_force_deflection(
     """Deflection of a simply supported beam crossed by a constant force (Frýba's series).
 
     The force enters at x = 0 at t = 0 and moves at ``speed``; it leaves at t = L / V and the
-    beam then vibrates freely. w(x, t) = sum_j sin(j pi x / L) q_j(t), each q_j the closed-form
-    response of a damped oscillator (omega_j = (j pi / L)^2 sqrt(E I / m), zeta_j) to
-    (2 P / (m L)) sin(j pi V t / L) (Frýba 1999, chapter 1, eqs. 1.6-1.30, with damping per
-    mode), followed by its free vibration. Zero for t < 0.
+    beam then vibrates freely. The deflection is w(x, t) = sum_j sin(j pi x / L) q_j(t), zero for
+    t < 0. Each q_j is the closed-form response of a damped oscillator
+    (omega_j = (j pi / L)^2 sqrt(E I / m), zeta_j) to (2 P / (m L)) sin(j pi V t / L), followed by
+    its free vibration (Frýba 1999, chapter 1, eqs. 1.6-1.30, with damping per mode).
 
     Parameters
     ----------

@@ -157,11 +157,12 @@ def recursive_filter(
 def recursive_filter_rows(
     numerators: np.ndarray, denominators: np.ndarray, values: np.ndarray
 ) -> np.ndarray:
-    """One linear recursive filter a row, from rest, along axis 1: row k of ``values`` through
-    (``numerators[..., k, :]``, ``denominators[k]``), as :func:`recursive_filter` (``lfilter``)
-    row by row, in one banded triangular solve (the rows one after the other, not coupled; one
-    right-hand side a set of numerators): the per-call cost once for all rows (the modal
-    recurrence's 73 modes, its displacements' and velocities' numerators).
+    """One linear recursive filter a row, from rest, along axis 1, in one banded triangular solve.
+
+    Row k of ``values`` goes through (``numerators[..., k, :]``, ``denominators[k]``), as
+    :func:`recursive_filter` (``lfilter``) row by row. The rows follow one another in the solve,
+    not coupled, one right-hand side a set of numerators. So the per-call cost is paid once for
+    all rows: the modal recurrence's modes, its displacements' and velocities' numerators.
 
     Parameters
     ----------

@@ -38,7 +38,8 @@ def arema_steel_impact(span_length: float) -> float:
     """AREMA chapter 15 (steel spans) impact factor, rolling equipment without hammer blow.
 
     With L in feet: I = 40 - 3 L^2 / 1600 [%] for L < 80 ft, I = 16 + 600 / (L - 30) [%] for
-    L >= 80 ft; the two agree at 80 ft, 28 %. 36 m = 118.11 ft gives 22.81 %, the paper's 1.228.
+    L >= 80 ft; the two agree at 80 ft, 28 %. The paper's 36 m = 118.11 ft gives 22.81 %, its
+    1.228.
     Only the vertical effect: the full rule adds a rocking effect of 100 / S [%] (S the distance
     between girder centres) and takes 90 % of the sum for ballasted decks. Holds for
     span_length > 0.

@@ -1,14 +1,14 @@
 """The schema of parameter files: fields with units and ranges, value objects, table builders.
 
-A vehicle, a bridge, a train, an irregularity set and a scenario are TOML files, each table of
-which maps onto a frozen dataclass whose fields declare their unit and range with
-:func:`quantity_field` or their allowed values with :func:`choice_field`. :class:`Parameters` checks
-them on creation; :func:`build_table` and :func:`build_document` build the dataclasses from a file's
-tables, so that an unknown key (with a close-match suggestion), a missing key, a wrong type and a
-value out of range raise :class:`~railbridge.errors.ParameterError` naming the file, the table, the
-key, the value and the unit; a key given where it has no effect (a class says which in
-:meth:`Parameters._unused`) gives an :class:`~railbridge.errors.UnusedParameterWarning`
-(:func:`warn_unused`).
+A vehicle, a bridge, a train, an irregularity set and a scenario are TOML files. Each table maps
+onto a frozen dataclass whose fields declare their unit and range with :func:`quantity_field`, or
+their allowed values with :func:`choice_field`. :class:`Parameters` checks them on creation.
+
+:func:`build_table` and :func:`build_document` build the dataclasses from a file's tables. An
+unknown key (with a close-match suggestion), a missing key, a wrong type and a value out of range
+raise :class:`~railbridge.errors.ParameterError` naming the file, the table, the key, the value and
+the unit. A key given where it has no effect (a class says which in :meth:`Parameters._unused`)
+gives an :class:`~railbridge.errors.UnusedParameterWarning` (:func:`warn_unused`).
 
 Units are SI throughout.
 """

@@ -1,12 +1,15 @@
 """The verification manual: railbridge against references independent of it.
 
-Each check computes a number with railbridge and compares it with one it does not compute: a
-closed form (Blevins' frequencies, the statics of a beam, Frýba's moving-force series), a
-published table (the paper's Tables 3 and 4), or a second method (an independent linear model in
-numpy, the modal bridge against the finite-element one, the fast car run against the fine-step
-reference). ``scripts/verification.py`` runs them all and writes ``docs/VERIFICATION.md`` with
-each number, its tolerance and whether it passes; the tests in ``tests/`` assert the same
-comparisons one by one. Each tolerance is stated with its reason, never fitted to the results.
+Each check computes a number with railbridge and compares it with one it does not compute:
+
+- a closed form (Blevins' frequencies, the statics of a beam, Frýba's moving-force series);
+- a published table (the paper's Tables 3 and 4);
+- a second method (an independent linear model in numpy, the modal bridge against the
+  finite-element one, the fast car run against the fine-step reference).
+
+``scripts/verification.py`` runs them all and writes ``docs/VERIFICATION.md`` with each number,
+its tolerance and whether it passes; the tests in ``tests/`` assert the same comparisons one by
+one. Each tolerance is stated with its reason, never fitted to the results.
 
 The package holds one module per section of the manual, each with its ``Section`` and its check
 functions, named for what it checks (two sections share a module where they make the same

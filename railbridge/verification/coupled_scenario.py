@@ -29,10 +29,11 @@ __all__ = [
 ]
 
 COUPLED_SCENARIO_MODES = 6
-"""The closed-form modes of the coupled scenario's oracle: with 3 the carbody's acceleration is
-0.7 % (its history 1.9 %) from the FE beam's, whose modal bridge also has the static correction
-of the rest; with 6 and 12, 0.015 % and 0.005 % (history 0.07 %); the deflection 0.07 %, 0.018 %,
-0.007 % (the paper's two cars at 20 m/s)."""
+"""The closed-form modes of the coupled scenario's oracle [-], on the paper's two cars at 20 m/s.
+
+With 3 modes the carbody's acceleration is 0.7 % (its history 1.9 %) from the FE beam's, whose
+modal bridge also has the static correction of the rest. With 6 and 12 it is 0.015 % and 0.005 %
+(history 0.07 %). The deflection is 0.07 %, 0.018 % and 0.007 % from it."""
 
 COUPLED_SCENARIO_CONTACT_TOLERANCE = 0.03
 """The coupled scenario's contact forces against the oracle, of their dynamic range, 20 ms away

@@ -76,11 +76,13 @@ track_eccentricity = {eccentricity!r}
 
 
 def influence_line_checks() -> list[Check]:
-    """Our beam's modes file (box-girder-18m) against the simply supported beam's statics: the
-    shear at the first bearing's section, (L - p) / L for a unit load at p (1 just after the
-    bearing: the line's jump, held by the station just inside the section's element), the shear
-    at mid-span either side of its jump (-p / L, (L - p) / L), the torque at the start
-    ((L - p) / L of a unit torque: a bar held against twist at both ends)."""
+    """Our beam's modes file (box-girder-18m) against the simply supported beam's statics.
+
+    - The shear at the first bearing's section, (L - p) / L for a unit load at p; 1 just after
+      the bearing, the line's jump, held by the station just inside the section's element;
+    - the shear at mid-span either side of its jump, -p / L and (L - p) / L;
+    - the torque at the start, (L - p) / L of a unit torque (a bar held against twist at both
+      ends)."""
     bridge = load_bridge("box-girder-18m")
     model = beam_model(bridge)
     span = bridge.geometry.span_length

@@ -59,11 +59,12 @@ def _chain_forces(time: np.ndarray, entry: float) -> MovingLoads:
 
 
 def chain_checks() -> list[Check]:
-    """chain-2x18m (box-girder-18m twice) as one deck of imported modes under four constant
-    axle forces at 30 m/s: each deck's mid-span moment, bearings and deflection against our FE
-    passage on the single 18 m span under the same forces (for deck 2, 18 m further back),
-    leaving out the steps with an axle on the joint itself (the two single-span passages put
-    it on their bearing each, the chain on the first deck's)."""
+    """chain-2x18m (box-girder-18m twice) as one deck of imported modes, four axles at 30 m/s.
+
+    Each deck's mid-span moment, bearings and deflection under four constant axle forces, against
+    our FE passage on the single 18 m span under the same forces (for deck 2, 18 m further back).
+    The steps with an axle on the joint itself are left out: the two single-span passages put it
+    on their bearing each, the chain on the first deck's."""
     chain = load_bridge("chain-2x18m")
     single = load_bridge("box-girder-18m")
     model = beam_model(single)
@@ -122,11 +123,12 @@ def _chain_runs() -> dict[str, ScenarioRun]:
 
 
 def chain_run_checks() -> list[Check]:
-    """The paper's n = 5 scenario on chain-2x18m: its modal model (the decks' 40 modes each,
-    merged, with the static correction) against its FE model (each deck's beam stepped in
-    Exudyn, :mod:`railbridge.bridge.chain`), the maxima of each deck's moments at mid-span and
-    quarter span, the mid-span deflections, the bearings' reactions, the start section's shear
-    and torque, and the deck acceleration."""
+    """The paper's n = 5 scenario on chain-2x18m: its modal model against its FE model.
+
+    The modal model has the decks' 40 modes each, merged, with the static correction; the FE
+    model steps each deck's beam in Exudyn (:mod:`railbridge.bridge.chain`). Compared: the maxima
+    of each deck's moments at mid-span and quarter span, the mid-span deflections, the bearings'
+    reactions, the start section's shear and torque, and the deck acceleration."""
     runs = _chain_runs()
     fe, modal = (runs[m].result.histories for m in ("fe", "modal"))
     names = [

@@ -58,9 +58,9 @@ contact force jumps and the multipliers smear the jump over a few steps: the con
 compared outside 10 ms either side [s] (inside, 8 % of the dynamic range; outside, 1.5 %)."""
 COUPLED_NOTCH_CONTACT_TOLERANCE = 0.02
 """The notched wheel's extreme contact forces, iteration against the monolithic system, of the
-contact force's dynamic range [-] (measured 0.4 % on the least and 1.3 % on the largest: the
+contact force's dynamic range [-]. Measured: 0.4 % on the least and 1.3 % on the largest. The
 iteration's coupling increments are on the bridge's 1.5 ms steps, the notch's 2.5 ms impact on
-the car's 0.25 ms ones; the monolithic system resolves the coupled impact at 0.25 ms)."""
+the car's 0.25 ms ones; the monolithic system resolves the coupled impact at 0.25 ms."""
 CAR_SPEED = 20.0
 """The speed of the paper's car coupled to its beam [m/s]."""
 
@@ -155,10 +155,12 @@ def _coupled_car_comparison(
     time_step: float | None = None,
     kink_window: float = 0.0,
 ) -> list[Check]:
-    """The paper's car coupled to its FE beam's vertical modes up to ``cutoff`` (Exudyn, at
-    20 m/s) against its linear model on the first ``modes`` closed-form modes by solve_ivp: the
-    peak mid-span deflection, the peak carbody acceleration, and the contact forces of their
-    dynamic range, ``kink_window`` [s] away from the inputs' kinks."""
+    """The paper's car coupled to its FE beam's modes against its linear model on closed-form ones.
+
+    Exudyn at 20 m/s with the beam's vertical modes up to ``cutoff``, against the linear model on
+    the first ``modes`` closed-form modes by solve_ivp. Compared: the peak mid-span deflection,
+    the peak carbody acceleration, and the contact forces of their dynamic range,
+    ``kink_window`` [s] away from the inputs' kinks."""
     bridge, model = paper_bridge()
     car = load_vehicle("xia-passenger-car")
     section, span, speed = bridge.section, bridge.geometry.span_length, CAR_SPEED
@@ -280,11 +282,13 @@ def _notch_runs():
 
 
 def coupled_notch_checks() -> list[Check]:
-    """One car of the paper's train over its bridge (damped, the track on the axis, smooth rails
-    but the paper's notch) at 20 m/s, coupled: the scenario's iteration (modal bridge) against
-    the monolithic Exudyn system (:func:`railbridge.interaction.crossing.coupled_crossing`, the
-    beam's vertical modes to 130 Hz, 0.25 ms steps, the same Rayleigh damping): two methods apart,
-    one system against a staggered iteration with the car's linear superposition."""
+    """One car of the paper's train over its bridge at 20 m/s, coupled, with the paper's notch.
+
+    The bridge is damped, the track on the axis, the rails smooth but for the notch. The
+    scenario's iteration (modal bridge) is compared with the monolithic Exudyn system
+    (:func:`railbridge.interaction.crossing.coupled_crossing`: the beam's vertical modes to
+    130 Hz, 0.25 ms steps, the same Rayleigh damping). Two methods apart: one system against a
+    staggered iteration with the car's linear superposition."""
     run, mono, vehicle = _notch_runs()
     front = max(w.position[0] for w in vehicle.wheels())
     car = run.train_run.car_run(1)

@@ -175,10 +175,12 @@ def coupled_vehicle_ode(
 
     Notes
     -----
-    The wheels' vertical inputs z_i = phi(x_i(t)) . q (their lateral ones zero); each car
-    M q'' + C q' + K q = C_w w' + K_w w about its static equilibrium; the beam loaded by each
-    wheel's contact force Q_0i + f_i (its static load and the dynamic part of the linear model)
-    through -phi(x_i). Integrated piece by piece between the kinks of the inputs (a wheel at 0 or
+    - The wheels' vertical inputs are z_i = phi(x_i(t)) . q, their lateral ones zero;
+    - each car is M q'' + C q' + K q = C_w w' + K_w w about its static equilibrium;
+    - the beam is loaded by each wheel's contact force Q_0i + f_i (its static load and the
+      dynamic part of the linear model) through -phi(x_i).
+
+    Integrated piece by piece between the kinks of the inputs (a wheel at 0 or
     L, at an undulation's start or end), so that no step straddles one.
     """
     system = _CoupledCars(beam, vehicle, speed, modes, offsets, irregularities)

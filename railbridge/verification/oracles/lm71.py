@@ -97,9 +97,10 @@ def midspan_deflection_line(a: float, span: float, bending: float) -> float:
 def torsion_rotation_line(
     x: float, a: float, span: float, torsion: float, eccentricity: float
 ) -> float:
-    """The rotation at ``x`` of a bar held against twist at both ends, under 1 N downward at
-    ``a`` with the lever ``eccentricity`` [rad/N]: -e x (L - a) / (G J L) for x <= a,
-    -e a (L - x) / (G J L) beyond, zero for a load off the bar.
+    """The rotation at ``x`` of a bar held against twist at both ends, under an eccentric 1 N.
+
+    1 N downward at ``a`` with the lever ``eccentricity`` e [rad/N]: -e x (L - a) / (G J L) for
+    x <= a, -e a (L - x) / (G J L) beyond, zero for a load off the bar.
 
     Parameters
     ----------
