@@ -264,6 +264,7 @@ def check_interaction(passage: PassageOptions, vehicle_run: RunOptions, *, where
     Raises
     ------
     ParameterError
+        For ``interaction = "coupled"`` with ``gravity_stiffness = true``, naming ``where``.
     """
     if passage.interaction == "coupled" and vehicle_run.gravity_stiffness:
         raise ParameterError(
@@ -278,6 +279,21 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     Model names resolve first as paths relative to the scenario file, then in the ``models/``
     folder beside the scenario's folder, then in the bundled catalogue
     (:func:`railbridge.parameters.resolve_reference`).
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name in ``models/scenarios/`` (``"paper-n5"``) or a TOML file.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ParameterError
+        Naming the file, the table, the key and the value: an unknown or missing table or key,
+        a value out of range, a model that does not load.
 
     Warns
     -----

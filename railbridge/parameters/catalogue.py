@@ -35,6 +35,11 @@ def models_directory() -> Path:
 
     The installed package carries them as ``railbridge/models``; a source checkout (also an
     editable install) has them in ``models/`` beside the package.
+
+    Raises
+    ------
+    ParameterError
+        When neither folder exists.
     """
     packaged = Path(str(resources.files("railbridge"))) / "models"
     if packaged.is_dir():
@@ -52,6 +57,16 @@ def catalogue(kind: str) -> dict[str, Path]:
     ----------
     kind : str
         Sub-folder of ``models/``: ``"vehicles"``, ``"bridges"``, ``"trains"``, ...
+
+    Returns
+    -------
+    dict of str to Path
+        File stem to file, sorted.
+
+    Raises
+    ------
+    ParameterError
+        For a kind with no folder.
     """
     folder = models_directory() / kind
     if not folder.is_dir():
@@ -61,6 +76,17 @@ def catalogue(kind: str) -> dict[str, Path]:
 
 def resolve(kind: str, name_or_path: str | Path) -> Path:
     """The file for a catalogue name or a path.
+
+    Parameters
+    ----------
+    kind : str
+        Sub-folder of ``models/`` the name is looked up in.
+    name_or_path : str or Path
+        A bundled name, or a path (one ending ``.toml`` is always a path).
+
+    Returns
+    -------
+    Path
 
     Raises
     ------

@@ -180,7 +180,22 @@ class Meta:
 
 
 def coerce(value: Any, hint: Any, where: str, unit: str) -> Any:
-    """Convert a TOML value to a field's type, or raise naming the place."""
+    """Convert a TOML value to a field's type.
+
+    Parameters
+    ----------
+    value : object
+        As TOML read it.
+    hint : type
+        The field's type annotation.
+    where, unit : str
+        The place (``"file: [table] key"``) and the unit, for the message.
+
+    Raises
+    ------
+    ParameterError
+        Naming the place, the unit and the value, for a value of the wrong type.
+    """
     origin = typing.get_origin(hint)
     if hint is float:
         if not arguments.is_number(value):
@@ -249,9 +264,16 @@ def warn_unused(
 def build_table(cls: type[P], table: dict[str, Any], path: Path, table_name: str) -> P:
     """Build the dataclass ``cls`` from one TOML table.
 
-    Unknown keys (with a suggestion), missing required keys, wrong types and failed range checks
-    raise :class:`ParameterError` naming ``path``, ``[table_name]`` and the key; a key the class
-    finds without effect (``_unused``) gives an :class:`~railbridge.errors.UnusedParameterWarning`.
+    Raises
+    ------
+    ParameterError
+        Naming ``path``, ``[table_name]`` and the key: an unknown key (with a suggestion), a
+        missing required key, a wrong type, a value out of range.
+
+    Warns
+    -----
+    UnusedParameterWarning
+        For a key the class finds without effect (``_unused``).
     """
     if not isinstance(table, dict):
         raise ParameterError(f"{path}: [{table_name}] must be a table, got {table!r}")
@@ -310,8 +332,17 @@ def _failed_field(message: str, fields: dict[str, Any]) -> str:
 def build_document(
     cls: type[P], document: dict[str, Any], path: Path, skip: tuple[str, ...] = ()
 ) -> P:
-    """Build a top-level dataclass whose fields are the file's tables; a table whose field has
-    a default may be left out (the default is taken)."""
+    """Build a top-level dataclass whose fields are the file's tables.
+
+    A table whose field has a default may be left out: the default is taken. ``skip`` names
+    top-level keys that are not tables of ``cls`` (a vehicle file's ``type``).
+
+    Raises
+    ------
+    ParameterError
+        Naming ``path`` and the table: an unknown or missing table, or any error of
+        :func:`build_table`.
+    """
     fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
     hints = typing.get_type_hints(cls)
     for key in document:

@@ -838,6 +838,14 @@ def _warn_overridden(
 def load_spec(name_or_path: str | Path) -> StudySpec:
     """Load a study file by catalogue name (``models/studies``) or path, and check it.
 
+    Parameters
+    ----------
+    name_or_path : str or Path
+
+    Returns
+    -------
+    StudySpec
+
     Raises
     ------
     ParameterError

@@ -657,6 +657,16 @@ def shift_phases(irregularities: IrregularitySet, shift: float) -> IrregularityS
     Shifting all components together keeps their relative phases (between the rails and the
     planes): it moves the undulations along the track by -shift lambda / (2 pi) each, which the
     paper leaves free (it gives no phase). Notches are unchanged.
+
+    Parameters
+    ----------
+    irregularities : IrregularitySet
+    shift : float
+        [rad].
+
+    Returns
+    -------
+    IrregularitySet
     """
     if not math.isfinite(shift):
         raise ParameterError(f"shift must be finite [rad], got {shift!r}")

@@ -702,10 +702,10 @@ def _solve_run(
 ) -> None:
     """Step the run (Newmark, the fine step or the visited ones)."""
     # the linear reading: small motions about the unloaded reference, one Jacobian for the whole
-    # run (no Newton iterations: +40 % steps/s; forces agree with modified Newton to 1e-8
+    # run (no Newton iterations, so faster steps; forces agree with modified Newton to 1e-8
     # relative on the paper's n = 5 case)
     # Exudyn's dense solver: for a car's few coordinates its LU is cheaper than the sparse one's
-    # (the paper's train: 0.089 s against 0.101 s, the contact forces equal to 1e-6 N)
+    # (on the paper's train the contact forces are equal to 1e-6 N)
     settings = newmark_settings(
         grid.step,
         grid.steps,
