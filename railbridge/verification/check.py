@@ -8,7 +8,7 @@ from typing import TypeAlias
 
 import numpy as np
 
-__all__ = ["Check", "Curves", "Section", "of_peak_check", "relative_check"]
+__all__ = ["Check", "Section", "of_peak_check", "relative_check"]
 
 Curves: TypeAlias = dict[str, tuple[np.ndarray, np.ndarray]]
 """A section's figure: each curve's label to its (x, y)."""
