@@ -12,7 +12,9 @@ hold the wheel's node, set by a pre-step function or, for the undulations, a sym
 time. With ``"prescribed"``, the default with symbolic rails, there is no wheel node: the
 displacement enters the force law of the springs at the wheel
 (:func:`railbridge.simulation.symbolic_spring_input`), the notches as an offset of those springs
-set around each impact.
+set around each impact. The two wheel models agree to the discretisation of the wheel's rate
+(tests/test_fast_car_run.py); symbolic and tabulated rails agree to round-off
+(tests/test_rigid_deck.py).
 
 Two samplings of the rail irregularity, side by side (``sampling``):
 
