@@ -25,7 +25,7 @@ _LAZY = {
     "load_vehicle": "vehicles.registry",
     "Scenario": "scenario",
     "load_scenario": "scenario",
-    "ScenarioRun": "analysis",
+    "ScenarioRun": "scenario_run",
     "run_scenario": "analysis",
     "assess": "analysis",
     "write_results": "output.report",

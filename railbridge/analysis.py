@@ -17,8 +17,8 @@ never reaches back:
 5. :func:`railbridge.bridge.passage.solve_passage` (or the modal passage, a modes file's, a
    chain's): the deck's response, the same API on every bridge model
    (:class:`railbridge.bridge.response.DeckResponse`);
-6. the reported histories (:mod:`railbridge.quantities`), envelopes along the span, the peak
-   deck acceleration;
+6. :func:`railbridge.passage_results.passage_result`: the reported histories
+   (:mod:`railbridge.quantities`), envelopes along the span, the peak deck acceleration;
 7. :func:`railbridge.assessment.assess.assess_passage`: the quasi-static design, the dynamic
    amplification and the design checks.
 
@@ -26,6 +26,9 @@ With ``[passage] interaction = "coupled"`` stages 2-6 run once uncoupled (the pa
 and then the cars ride on the deflecting deck: :func:`railbridge.interaction.iteration.couple_train`
 iterates stages 4-5 on the deck's motion under the wheels until it converges; the run keeps
 both passages and compares them (:meth:`ScenarioRun.interaction_difference`).
+
+The run and its passages are :class:`railbridge.scenario_run.ScenarioRun` and
+:class:`railbridge.scenario_run.Passage`.
 
 The deck's beam, modes and the vehicle's modes are computed once per bridge and vehicle in a
 process (:func:`railbridge.bridge.beam_model`, :func:`railbridge.bridge.beam_modes`,
@@ -38,14 +41,12 @@ twenty steps on a period of the highest bridge frequency of interest, max(30 Hz,
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import logging
 import time as clock
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -61,25 +62,20 @@ from .bridge.modes import BeamModes, beam_modes, resolving_step
 from .bridge.parameters import Bridge
 from .bridge.passage import solve_passage
 from .bridge.response import DeckResponse
-from .bridge.sections import SECTION_FORCES, Readings, quantity_histories, quantity_readings
 from .budget import check_estimate, estimate_run
 from .codes.en1990 import en1990_acceleration_frequency
 from .errors import ParameterError, RailbridgeWarning
 from .interaction.iteration import Coupling, couple_train
-from .loads.load_models import load_points, passage_loads
+from .loads.load_models import passage_loads
 from .loads.moving_loads import MovingLoads
-from .quantities import ALL_HISTORIES, TABLE4, DeckAcceleration, units_of
-from .results import Result, file_hash
-from .results import envelopes as envelopes_of
+from .passage_results import PassageDeck, Provenance, passage_result
+from .results import file_hash
 from .scenario import BRIDGE_MODELS, PassageOptions, Scenario, check_interaction
-from .signals import low_pass
-from .vehicles.modes import VehicleModes, vehicle_modes
+from .scenario_run import Passage, ScenarioRun
+from .vehicles.modes import vehicle_modes
 from .vehicles.train_run import TrainRun, run_train
-from .version import __version__
 
 __all__ = [
-    "Passage",
-    "ScenarioRun",
     "assess",
     "bridge_time_step",
     "carbody_acceleration",
@@ -93,18 +89,6 @@ MINIMUM_PASSAGE_STEPS = 100
 """A bridge step leaving fewer steps than this for the passage is refused (a misplaced unit)."""
 NUMBER_OF_BRIDGE_MODES = 10
 """The deck's lowest modes a run computes (damping, time step, cutoff, the report) [-]."""
-ENVELOPE_FIELDS = (
-    ("vertical bending moment", "N m"),
-    ("horizontal bending moment", "N m"),
-    ("torsion moment", "N m"),
-    ("vertical shear force", "N"),
-    ("vertical displacement", "m"),
-    ("vertical acceleration", "m/s^2"),
-)
-"""The envelopes along the span a result holds (at the nodes), with their units."""
-ENVELOPE_FORCES = ("My", "Mz", "T", "Vz")
-"""The section forces of the first four envelopes, in their order."""
-
 Progress = Callable[[str], None]
 
 
@@ -139,259 +123,11 @@ def counting_frequency(modes: BeamModes | ImportedModes) -> float:
     return en1990_acceleration_frequency(modes.family("vertical bending"))
 
 
-@dataclass(frozen=True)
-class Passage:
-    """One load model's passage: the moving loads, the deck's response, the named results.
-
-    Parameters
-    ----------
-    load_model : {"condensed", "wheels"}
-    moving_loads : MovingLoads or None
-        The loads; None for the comparison passage of the other load model
-        (:attr:`ScenarioRun.alternative`), which keeps only its result.
-    response : DeckResponse or None
-        The deck's full response (:mod:`railbridge.bridge.response`: the same API on every
-        bridge model); None for the comparison passage: the response of the FE bridge holds a
-        (steps x DOFs) history, 25 MB on the paper's case.
-    result : Result
-        The reported histories (:mod:`railbridge.quantities`), envelopes and provenance.
-    deck_acceleration : DeckAcceleration or None
-        The peak vertical deck acceleration over the span; None for the comparison passage on
-        the FE or the modal beam (its Table 4 maxima are what is compared).
-    """
-
-    load_model: str
-    moving_loads: MovingLoads | None
-    response: DeckResponse | None
-    result: Result
-    deck_acceleration: DeckAcceleration | None
-
-
-@dataclass(frozen=True)
-class ScenarioRun:
-    """Everything a scenario run produced.
-
-    Parameters
-    ----------
-    scenario : Scenario
-    train_run : TrainRun
-        The cars on the rigid deck (with ``interaction = "coupled"``: on the deflecting deck,
-        one run per car; the rigid-deck ones are ``coupling.uncoupled``).
-    beam : BeamModel or None
-        The deck's beam; None for a deck of imported modes (:class:`~railbridge.bridge.
-        imported.ImportedBridge`).
-    bridge_modes : BeamModes or ImportedModes
-        Its lowest modes, or the modes file's.
-    damping : RayleighDamping or None
-        Its Rayleigh damping; None for imported modes (damped mode by mode).
-    vehicle_modes : VehicleModes
-        The vehicle's modes (in the run's reading of gravity).
-    carbody_acceleration : float or None
-        Peak vertical acceleration of the cars' carbodies (the bodies with the role
-        ``"carbody"``) [m/s^2]; None when no body has that role.
-    passage : Passage
-        The passage in the scenario's load model.
-    assessment : Assessment
-        Its quasi-static design, dynamic amplification and design checks.
-    alternative : Passage or None
-        The passage in the other load model (condensed or wheel by wheel), when asked: its
-        result without envelopes, and not its response (memory); from the same car runs as
-        ``passage``, on the comparison's bridge model (``run_scenario``'s
-        ``comparison_bridge_model``).
-    comparison_base : Passage or None
-        When the comparison ran on another bridge model than ``passage``: the scenario's own load
-        model on that bridge model (its result only), which ``alternative`` is compared with;
-        None when the comparison's bridge model is the passage's own.
-    uncoupled : Passage or None
-        With ``interaction = "coupled"``: the paper's uncoupled passage (its result without the
-        envelopes along the span, not its response), beside the coupled one in ``passage``.
-    coupling : Coupling or None
-        With ``interaction = "coupled"``: the iteration (its residuals), the cars' coupled and
-        uncoupled runs; ``train_run`` is then the coupled one.
-    uncoupled_carbody_acceleration : float or None
-        The carbody acceleration of the uncoupled runs [m/s^2].
-    """
-
-    scenario: Scenario
-    train_run: TrainRun
-    beam: BeamModel | None
-    bridge_modes: BeamModes | ImportedModes
-    damping: RayleighDamping | None
-    vehicle_modes: VehicleModes
-    carbody_acceleration: float | None
-    passage: Passage
-    assessment: Assessment
-    alternative: Passage | None = None
-    comparison_base: Passage | None = None
-    uncoupled: Passage | None = None
-    coupling: Coupling | None = None
-    uncoupled_carbody_acceleration: float | None = None
-
-    @property
-    def moving_loads(self) -> MovingLoads:
-        """The moving loads of the scenario's load model."""
-        return self.passage.moving_loads
-
-    @property
-    def response(self) -> DeckResponse:
-        """The deck's response in the scenario's load model."""
-        return self.passage.response
-
-    @property
-    def result(self) -> Result:
-        """The named results in the scenario's load model."""
-        return self.passage.result
-
-    def section(self, x: float | list[float] | np.ndarray) -> dict[str, np.ndarray]:
-        """Histories at any section(s) x along the span [m]: the six section forces (N, Vy, Vz,
-        T, My, Mz [N, N m]) and the displacements, rotations and accelerations (``"ux"`` ...
-        ``"rx"``, ``"uz acceleration"``), each (n_t, n_sections); sign conventions of
-        :mod:`railbridge.bridge.sections`."""
-        model = self.beam
-        if model is None:
-            raise ParameterError(
-                "ScenarioRun.section reads our beam's sections: this run's deck is a modes file "
-                "(read its results by name, run.result.histories, or run.response.section_force)"
-            )
-        sections = np.atleast_1d(np.asarray(x, dtype=float))
-        parts = [Readings.sections(model, sections)]
-        parts += [Readings.displacements(model, sections, c) for c in ("ux", "uy", "uz", "rx")]
-        parts += [Readings.accelerations(model, sections, c) for c in ("uy", "uz")]
-        values = self.response.read(Readings.join(parts))
-        n = sections.size
-        forces = values[:, : 6 * n].reshape(values.shape[0], n, 6)
-        out = {name: forces[..., i] for i, name in enumerate(SECTION_FORCES)}
-        names = ["ux", "uy", "uz", "rx", "uy acceleration", "uz acceleration"]
-        for k, name in enumerate(names):
-            out[name] = values[:, 6 * n + k * n : 6 * n + (k + 1) * n]
-        return out
-
-    def load_model_difference(self) -> dict[str, dict[str, float]]:
-        """Each Table 4 maximum in both load models and their relative difference
-        (alternative - scenario's) / |scenario's|, both on the comparison's bridge model
-        (:attr:`comparison_bridge_model`)."""
-        if self.alternative is None:
-            return {}
-        base = (self.comparison_base or self.passage).result
-        out = {}
-        for item in TABLE4:
-            if item.name not in self.result.histories:  # not in an imported modes file
-                continue
-            main = base.maximum(item.name).value
-            other = self.alternative.result.maximum(item.name).value
-            out[item.name] = {
-                self.passage.load_model: main,
-                self.alternative.load_model: other,
-                "relative_difference": (other - main) / abs(main) if main else float("nan"),
-            }
-        return out
-
-    @property
-    def comparison_bridge_model(self) -> str | None:
-        """The bridge model the two load models were compared on (the ``bridge_model`` of the
-        comparison's metadata); None without the comparison."""
-        if self.alternative is None:
-            return None
-        return str(self.alternative.result.metadata["bridge_model"])
-
-    def interaction_difference(self) -> dict[str, dict[str, float]]:
-        """With the coupled interaction: each Table 4 maximum, the peak deck acceleration and
-        the peak carbody acceleration, coupled and uncoupled, and their relative difference
-        (|coupled| - |uncoupled|) / |uncoupled| (positive: the coupled one is larger); {}
-        otherwise."""
-        if self.uncoupled is None:
-            return {}
-        pairs = {
-            item.name: (
-                self.result.maximum(item.name).value,
-                self.uncoupled.result.maximum(item.name).value,
-            )
-            for item in TABLE4
-            if item.name in self.result.histories
-        }
-        pairs["deck acceleration"] = (
-            self.passage.deck_acceleration.peak,
-            self.uncoupled.deck_acceleration.peak,
-        )
-        if self.carbody_acceleration is not None:
-            pairs["carbody acceleration"] = (
-                self.carbody_acceleration,
-                self.uncoupled_carbody_acceleration,
-            )
-        return {
-            name: {
-                "coupled": coupled,
-                "uncoupled": uncoupled,
-                "relative_difference": (abs(coupled) - abs(uncoupled)) / abs(uncoupled)
-                if uncoupled
-                else float("nan"),
-            }
-            for name, (coupled, uncoupled) in pairs.items()
-        }
-
-
-@dataclass(frozen=True)
-class _Deck:
-    """The deck every passage of a run is solved on, and how: handed whole to each passage
-    stage, which takes what it needs from it.
-
-    Parameters
-    ----------
-    bridge : Bridge or ImportedBridge
-    beam : BeamModel or None
-        Its beam; None for a deck of imported modes.
-    modes : BeamModes or ImportedModes
-        Its lowest modes, or the modes file's.
-    damping : RayleighDamping or None
-        Its Rayleigh damping; None for imported modes (damped mode by mode).
-    options : PassageOptions
-        The scenario's ``[passage]`` table (the bridge model, the load scheme, height, ...).
-    gravity : float
-        [m/s^2].
-    step : float
-        The bridge's time step [s].
-    """
-
-    bridge: Bridge | ImportedBridge
-    beam: BeamModel | None
-    modes: BeamModes | ImportedModes
-    damping: RayleighDamping | None
-    options: PassageOptions
-    gravity: float
-    step: float
-
-    @property
-    def chain_fe(self) -> bool:
-        """Whether the deck is a chain of beam decks run in the FE model (each deck's beam,
-        :mod:`railbridge.bridge.chain`); the modal model of a chain, and a chain holding a
-        modes deck, run on the chain's merged modes."""
-        return (
-            isinstance(self.bridge, ImportedBridge)
-            and bool(self.bridge.chain_decks)
-            and self.options.bridge_model == "fe"
-        )
-
-    @property
-    def model_name(self) -> str:
-        """The bridge model its passages run on, in words (the results' metadata)."""
-        if self.chain_fe:
-            return "fe (a chain of decks: each deck's beam)"
-        if isinstance(self.bridge, ImportedBridge):
-            return "imported modes"
-        return self.options.bridge_model
-
-    def on(self, bridge_model: str) -> _Deck:
-        """The same deck on another bridge model (``"fe"`` or ``"modal"``)."""
-        return dataclasses.replace(
-            self, options=dataclasses.replace(self.options, bridge_model=bridge_model)
-        )
-
-
 def _deck(
     bridge: Bridge | ImportedBridge, options: PassageOptions, gravity: float, car_step: float
-) -> _Deck:
-    """The deck's beam, modes, damping and time step (the options' step, else
-    :func:`bridge_time_step` on the cars' step ``car_step`` [s])."""
+) -> PassageDeck:
+    """The deck's beam, modes, damping, time step (the options' step, else
+    :func:`bridge_time_step` on the cars' step ``car_step`` [s]) and counting frequency."""
     beam: BeamModel | None = None
     damping: RayleighDamping | None = None
     modes: BeamModes | ImportedModes
@@ -402,39 +138,17 @@ def _deck(
         modes = beam_modes(beam, NUMBER_OF_BRIDGE_MODES)
         damping = bridge_rayleigh(bridge, modes)
     step = options.time_step or bridge_time_step(modes, car_step)
-    return _Deck(bridge, beam, modes, damping, options, gravity, step)
+    cutoff = counting_frequency(modes)
+    return PassageDeck(bridge, beam, modes, damping, options, gravity, step, cutoff)
 
 
-@dataclass(frozen=True)
-class _Provenance:
-    """What every passage's result metadata tells of the scenario, gathered once.
-
-    Parameters
-    ----------
-    name : str
-        The scenario's name.
-    description : dict
-        Its inputs as plain data (:meth:`railbridge.scenario.Scenario.describe`).
-    file_sha256 : str or None
-        Its file's SHA-256.
-    """
-
-    name: str
-    description: dict[str, Any]
-    file_sha256: str | None
-
-    @classmethod
-    def of(cls, scenario: Scenario) -> _Provenance:
-        """The scenario's name, description and file hash."""
-        path = scenario.path
-        return cls(scenario.meta.name, scenario.describe(), file_hash(path) if path else None)
-
-    def describe(self, options: PassageOptions) -> dict[str, Any]:
-        """The scenario's description, with the ``[passage]`` options a passage ran with."""
-        return {**copy.deepcopy(self.description), "passage": dataclasses.asdict(options)}
+def _provenance(scenario: Scenario) -> Provenance:
+    """What every passage's result tells of the scenario: its name, description and file hash."""
+    path = scenario.path
+    return Provenance(scenario.meta.name, scenario.describe(), file_hash(path) if path else None)
 
 
-def _moving_loads(deck: _Deck, train_run: TrainRun, load_model: str) -> MovingLoads:
+def _moving_loads(deck: PassageDeck, train_run: TrainRun, load_model: str) -> MovingLoads:
     """The cars' loads in ``load_model`` on the deck's time grid."""
     return passage_loads(
         train_run,
@@ -447,7 +161,7 @@ def _moving_loads(deck: _Deck, train_run: TrainRun, load_model: str) -> MovingLo
     )
 
 
-def _solve_bridge(deck: _Deck, moving: MovingLoads) -> DeckResponse:
+def _solve_bridge(deck: PassageDeck, moving: MovingLoads) -> DeckResponse:
     """The deck's response to the moving loads, on its bridge model."""
     options, bridge = deck.options, deck.bridge
     if deck.chain_fe:
@@ -504,192 +218,9 @@ def carbody_acceleration(train_run: TrainRun) -> float | None:
     return max(peaks) if peaks else None
 
 
-def _result(
-    deck: _Deck,
-    provenance: _Provenance,
-    train_run: TrainRun,
-    moving: MovingLoads,
-    response: DeckResponse,
-    load_model: str,
-    envelopes: bool,
-    histories_only: bool = False,
-) -> tuple[Result, DeckAcceleration | None]:
-    """The reported histories, envelopes and provenance of a passage, and its deck acceleration;
-    with ``histories_only`` (the comparison passage on the FE or the modal beam) the histories
-    alone: no envelopes, and None for the deck acceleration along the span."""
-    passage = _PassageRecord(deck, provenance, train_run, moving, response, load_model)
-    if deck.beam is None:  # a modes file, or a chain of FE decks
-        return _file_result(passage)
-    return _beam_result(passage, envelopes and not histories_only, histories_only)
-
-
-@dataclass(frozen=True)
-class _PassageRecord:
-    """A solved passage, what its result is made of."""
-
-    deck: _Deck
-    provenance: _Provenance
-    train_run: TrainRun
-    moving: MovingLoads
-    response: DeckResponse
-    load_model: str
-
-    def metadata(self, cutoff: float) -> dict[str, object]:
-        """The result's provenance: versions, the scenario, the steps, the solver's settings."""
-        response, train_run = self.response, self.train_run
-        return {
-            "railbridge": __version__,
-            "exudyn": response.metadata.get("exudyn_version"),
-            "load_model": self.load_model,
-            "bridge_model": self.deck.model_name,
-            "scenario": self.provenance.describe(self.deck.options),
-            "scenario_file_sha256": self.provenance.file_sha256,
-            "bridge_time_step_s": response.time_step,
-            "car_time_step_s": train_run.time_step,
-            "car_simulations": train_run.number_of_simulations,
-            "acceleration_cutoff_hz": cutoff,
-            "solver": response.metadata,
-            "train_position": "track position of the first car's centre [m]",
-        }
-
-    def result(
-        self,
-        histories: dict[str, np.ndarray],
-        along: dict[str, np.ndarray],
-        metadata: dict[str, object],
-        units: dict[str, str] | None = None,
-    ) -> Result:
-        """The named result: the histories at the response's times, with the first car's
-        centre along the track beside them."""
-        front = load_points(self.train_run.train.vehicle, self.load_model, "centre").x[0]
-        head = self.moving.position[:, 0] - front
-        time = self.response.time
-        units = {**units_of(ALL_HISTORIES), **(units or {})}
-        return Result(
-            time=time,
-            train_position=head[: time.size] if head.size >= time.size else head,
-            histories=histories,
-            units={name: units[name] for name in histories},
-            envelopes=along,
-            metadata=metadata,
-        )
-
-
-def _beam_readings(model: BeamModel, histories_only: bool, envelopes: bool) -> Readings:
-    """Everything a passage on our beam reports, as one set of readings (one pass over the
-    response): the reported histories, then (unless ``histories_only``) the acceleration at
-    every node, then (with ``envelopes``) the envelopes' section forces and deflection."""
-    nodes_x = model.node_positions
-    parts = [quantity_readings(model, ALL_HISTORIES)]
-    if not histories_only:
-        parts.append(Readings.accelerations(model, nodes_x))
-    if envelopes:
-        parts += [
-            Readings.sections(model, nodes_x, components=ENVELOPE_FORCES),
-            Readings.displacements(model, nodes_x, "uz"),
-        ]
-    return Readings.join(parts)
-
-
-def _beam_result(
-    passage: _PassageRecord, envelopes: bool, histories_only: bool
-) -> tuple[Result, DeckAcceleration | None]:
-    """The passage on our beam (FE or modal): every reported history, and (unless
-    ``histories_only``) the deck acceleration along the span, counted and not, and the
-    envelopes (with ``envelopes``)."""
-    deck, response = passage.deck, passage.response
-    model = deck.beam
-    cutoff = counting_frequency(deck.modes)
-    values = response.read(_beam_readings(model, histories_only, envelopes))
-    count, n = len(ALL_HISTORIES), model.node_positions.size
-    histories = quantity_histories(
-        values[:, :count], ALL_HISTORIES, time_step=response.time_step, acceleration_cutoff=cutoff
-    )
-    metadata = passage.metadata(cutoff)
-    metadata["rayleigh"] = {"alpha_1_s": deck.damping.alpha, "beta_s": deck.damping.beta}
-    along: dict[str, np.ndarray] = {"x": model.node_positions}
-    if histories_only:
-        return passage.result(histories, along, metadata), None
-    unfiltered = values[:, count : count + n]
-    counted = low_pass(unfiltered, response.time_step, cutoff)
-    fields = {"vertical acceleration": counted}
-    if envelopes:
-        forces = values[:, count + n : count + n + len(ENVELOPE_FORCES) * n]
-        for k, (name, _) in enumerate(ENVELOPE_FIELDS[: len(ENVELOPE_FORCES)]):
-            fields[name] = forces[:, k :: len(ENVELOPE_FORCES)]
-        fields["vertical displacement"] = values[:, count + n + len(ENVELOPE_FORCES) * n :]
-    deck_acceleration = _along(along, fields, counted, unfiltered, cutoff)
-    return passage.result(histories, along, metadata), deck_acceleration
-
-
-def _file_result(passage: _PassageRecord) -> tuple[Result, DeckAcceleration]:
-    """The passage on a modes file or a chain of FE decks: the reported quantities the response
-    carries, then every result it names (a file's sections and reactions, each deck's of a
-    chain), the deck's displacement and acceleration along its stations (counted to the deck's
-    counting frequency), the train's part."""
-    response = passage.response
-    cutoff = counting_frequency(passage.deck.modes)
-    histories = response.quantity_histories(ALL_HISTORIES, acceleration_cutoff=cutoff)
-    stations, displacement, unfiltered = response.along()
-    counted = low_pass(unfiltered, response.time_step, cutoff)
-    fields = {"vertical displacement": displacement, "vertical acceleration": counted}
-    along: dict[str, np.ndarray] = {"x": stations}
-    deck_acceleration = _along(along, fields, counted, unfiltered, cutoff)
-    named = response.named_histories()
-    metadata = passage.metadata(cutoff)
-    key, about = _file_provenance(passage.deck, response, histories)
-    metadata[key] = {**about, "file_results": list(named)}
-    histories.update({name: values for name, (values, _) in named.items()})
-    units = {name: unit for name, (_, unit) in named.items()}
-    return passage.result(histories, along, metadata, units), deck_acceleration
-
-
-def _file_provenance(
-    deck: _Deck, response: DeckResponse, histories: dict[str, np.ndarray]
-) -> tuple[str, dict[str, object]]:
-    """The metadata's entry of a passage on a modes file (``"imported_modes"``) or a chain of FE
-    decks (``"chain"``): where the modes or the decks come from, what is reported."""
-    bridge = deck.bridge
-    if deck.chain_fe:
-        return "chain", {
-            "method": response.metadata["method"],
-            "decks": response.metadata["decks"],
-            "histories": "the train's part (as the modal chain's)",
-        }
-    return "imported_modes", {
-        "file": bridge.modes.file,
-        "sha256": bridge.modes_sha256,
-        "modes": bridge.deck.number_of_modes,
-        "damping_ratios": bridge.damping_ratios.tolist(),
-        "histories": "the train's part (the deck's own weight is not in the modes)",
-        "not_carried": [item.name for item in ALL_HISTORIES if item.name not in histories],
-    }
-
-
-def _along(
-    along: dict[str, np.ndarray],
-    fields: dict[str, np.ndarray],
-    counted: np.ndarray,
-    unfiltered: np.ndarray,
-    cutoff: float,
-) -> DeckAcceleration:
-    """Each field's envelope along the span into ``along``; the deck's peak acceleration, counted
-    to ``cutoff`` and not."""
-    for name, _ in ENVELOPE_FIELDS:
-        if name in fields:
-            envelope = envelopes_of(fields[name])
-            along[f"{name} max"] = envelope.maximum
-            along[f"{name} min"] = envelope.minimum
-    return DeckAcceleration(
-        peak=float(np.max(np.abs(counted))),
-        peak_unfiltered=float(np.max(np.abs(unfiltered))),
-        cutoff_frequency=cutoff,
-    )
-
-
 def _coupled_passage(
-    deck: _Deck,
-    provenance: _Provenance,
+    deck: PassageDeck,
+    provenance: Provenance,
     train_run: TrainRun,
     uncoupled: Passage,
     envelopes: bool,
@@ -720,7 +251,7 @@ def _coupled_passage(
         coarse_solve=coarse_solve,
     )
     record = (deck, provenance, coupling.train_run, loads[0], coupling.response, load_model)
-    result, deck_acceleration = _result(*record, envelopes)
+    result, deck_acceleration = passage_result(*record, envelopes)
     _warn_tensile(provenance.name, coupling)
     result.metadata["interaction"] = {
         "method": "coupled, by iteration on the deck's motion under the wheels",
@@ -772,15 +303,15 @@ class _Passages:
 
     Parameters
     ----------
-    deck : _Deck
-    provenance : _Provenance
+    deck : PassageDeck
+    provenance : Provenance
     note : _Notes
     compared_on : {"fe", "modal"}
         The bridge model of the load models' comparison.
     """
 
     def __init__(
-        self, deck: _Deck, provenance: _Provenance, note: _Notes, compared_on: str
+        self, deck: PassageDeck, provenance: Provenance, note: _Notes, compared_on: str
     ) -> None:
         self.deck, self.provenance, self.note = deck, provenance, note
         self.load_model = deck.options.load_model
@@ -807,7 +338,7 @@ class _Passages:
         return loads
 
     def passage(
-        self, deck: _Deck, run: TrainRun, load_model: str, *, envelopes: bool, kept: bool
+        self, deck: PassageDeck, run: TrainRun, load_model: str, *, envelopes: bool, kept: bool
     ) -> Passage:
         """One load model's passage on ``deck``: the loads, the deck's response, the result;
         without ``kept`` (a comparison) its histories alone, the response not kept."""
@@ -821,7 +352,7 @@ class _Passages:
         # the comparison passage is read for its histories only: no deck acceleration along
         # the span either
         record = (deck, self.provenance, run, moving, response, load_model)
-        result, deck_acceleration = _result(*record, envelopes, histories_only=not kept)
+        result, deck_acceleration = passage_result(*record, envelopes, histories_only=not kept)
         return Passage(load_model, moving, response if kept else None, result, deck_acceleration)
 
     def main(self, run: TrainRun, envelopes: bool) -> Passage:
@@ -969,7 +500,7 @@ def _rigid_deck_runs(scenario: Scenario, extent: str, note: _Notes) -> TrainRun:
     return train_run
 
 
-def _assessed(scenario: Scenario, deck: _Deck, passed: _Passed, note: _Notes) -> ScenarioRun:
+def _assessed(scenario: Scenario, deck: PassageDeck, passed: _Passed, note: _Notes) -> ScenarioRun:
     """The run's assessment (:func:`railbridge.assessment.assess.assess_passage`), and the run."""
     passage = passed.passage
     carbody = carbody_acceleration(passed.train_run)
@@ -1038,7 +569,7 @@ def run_scenario(
     options = scenario.passage
     deck = _deck(scenario.bridge, options, scenario.conditions.gravity, train_run.time_step)
     compared_on = comparison_bridge_model or options.bridge_model
-    passages = _Passages(deck, _Provenance.of(scenario), note, compared_on)
+    passages = _Passages(deck, _provenance(scenario), note, compared_on)
     passed = _run_passages(
         passages,
         train_run,

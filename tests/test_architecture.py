@@ -51,8 +51,16 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ),
     # 4: the load models; the scenario that ties the models together; the coupled models
     ("loads.load_models", "scenario", "interaction"),
-    # 5: the assessment, the budget, the static checks under LM71, the dynamic check's inputs
-    ("assessment", "budget", "codes.lm71", "codes.check_inputs"),
+    # 5: the assessment, the budget, the static checks under LM71, the dynamic check's inputs;
+    # a passage's named result, a run's result types
+    (
+        "assessment",
+        "budget",
+        "codes.lm71",
+        "codes.check_inputs",
+        "passage_results",
+        "scenario_run",
+    ),
     # 6: the chain
     ("analysis",),
     # 7: what reads a finished run

@@ -11,12 +11,12 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis import ScenarioRun
 from ..bridge.parameters import Bridge
 from ..bridge.simple_span import SimpleSpan
 from ..constants import STANDARD_GRAVITY
 from ..errors import RailbridgeWarning
 from ..scenario import Scenario, load_scenario
+from ..scenario_run import ScenarioRun
 from ..track.irregularities import load_irregularities
 from .oracles.linear_car import coupled_vehicle_ode
 

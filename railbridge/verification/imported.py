@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis import ScenarioRun, run_scenario
+from ..analysis import run_scenario
 from ..assessment.assess import static_response_for
 from ..bridge.beam import BeamModel, beam_model
 from ..bridge.damping import bridge_rayleigh, rayleigh_damping_ratio
@@ -28,6 +28,7 @@ from ..loads.axle_trains import hslm_a_trains
 from ..loads.moving_loads import MovingLoads
 from ..quantities import TABLE4
 from ..scenario import load_scenario
+from ..scenario_run import ScenarioRun
 from .bridges import paper_bridge
 from .check import Check, Curves, Section, of_peak_check, relative_check
 from .coupled_scenario import coupled_scenario, coupled_scenario_comparison

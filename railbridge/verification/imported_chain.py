@@ -8,7 +8,7 @@ import dataclasses
 
 import numpy as np
 
-from ..analysis import ScenarioRun, run_scenario
+from ..analysis import run_scenario
 from ..bridge.beam import beam_model
 from ..bridge.damping import bridge_rayleigh
 from ..bridge.files import load_bridge
@@ -18,6 +18,7 @@ from ..bridge.passage import solve_passage
 from ..bridge.sections import Readings
 from ..loads.moving_loads import MovingLoads
 from ..scenario import load_scenario
+from ..scenario_run import ScenarioRun
 from .check import Check, of_peak_check, relative_check
 
 __all__ = [

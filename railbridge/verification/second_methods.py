@@ -8,10 +8,11 @@ import dataclasses
 
 import numpy as np
 
-from ..analysis import ScenarioRun, run_scenario
+from ..analysis import run_scenario
 from ..output.report import published_column
 from ..quantities import TABLE4
 from ..scenario import Scenario, load_scenario
+from ..scenario_run import ScenarioRun
 from ..study.spec import apply
 from ..vehicles.train_run import run_train
 from .check import Check, Curves, Section, of_peak_check, relative_check
