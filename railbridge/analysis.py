@@ -505,8 +505,12 @@ def _assessed(scenario: Scenario, deck: PassageDeck, passed: _Passed, note: _Not
     passage = passed.passage
     carbody = carbody_acceleration(passed.train_run)
     assessment = assess_passage(
-        scenario,
         passage.result.histories,
+        bridge=scenario.bridge,
+        train=scenario.train,
+        gravity=scenario.conditions.gravity,
+        quasi_static=scenario.quasi_static,
+        passage=scenario.passage,
         deck_acceleration=passage.deck_acceleration,
         carbody_acceleration=carbody,
         span_deflections=span_deflections(deck.bridge, passage.response),

@@ -13,6 +13,10 @@ run carries its assessment:
   coefficient;
 - the design checks (EN 1990 A2): deck acceleration, deflection L/600, carbody acceleration.
 
+:func:`assess_passage` is handed the scenario's pieces (bridge, train, gravity, the
+``[quasi_static]`` and ``[passage]`` tables); :func:`quasi_static_for`, :func:`static_response_for`
+and :func:`amplification_for` read the same from a whole scenario.
+
 The two scans are kept per bridge, train and options (:data:`CACHED_SCANS`): the runs of a study
 that differ only in speed or irregularities share them.
 """
@@ -28,10 +32,13 @@ from typing import Any
 
 import numpy as np
 
+from ..bridge.imported import ImportedBridge
+from ..bridge.parameters import Bridge
 from ..codes.en1990 import CheckResult, design_checks
 from ..codes.impact import code_coefficients
 from ..quantities import TABLE4, DeckAcceleration
-from ..scenario import Scenario
+from ..scenario import PassageOptions, QuasiStaticOptions, Scenario
+from ..vehicles.train import Train
 from .quasistatic import (
     AmplificationRow,
     QuasiStaticResult,
@@ -152,6 +159,15 @@ def _static_response(
     )
 
 
+def _static_response_in(
+    bridge: Any, train: Any, gravity: float, passage: PassageOptions
+) -> QuasiStaticResult:
+    """The train's static response with the passage's load model, height and scheme."""
+    return _static_response(
+        bridge, train, gravity, passage.load_model, passage.load_height, passage.load_scheme
+    )
+
+
 def static_response_for(scenario: Scenario, load_model: str | None = None) -> QuasiStaticResult:
     """The train's static response in the scenario (no coefficient, self weight apart): the
     reference of the dynamic amplification."""
@@ -166,50 +182,68 @@ def static_response_for(scenario: Scenario, load_model: str | None = None) -> Qu
     )
 
 
-def amplification_for(
-    scenario: Scenario, histories: Mapping[str, np.ndarray], load_model: str | None = None
+def _amplification(
+    histories: Mapping[str, np.ndarray], static: QuasiStaticResult
 ) -> dict[str, float]:
-    """Dynamic amplification of each Table 4 quantity [-]: max |dynamic - self weight| over
-    max |static train response|; NaN where the static response is zero."""
-    static = static_response_for(scenario, load_model)
+    """Each Table 4 quantity's max |dynamic - self weight| over max |static train response| [-]."""
     table4 = {item.name: histories[item.name] for item in TABLE4 if item.name in histories}
     if not table4:  # a chain of decks: its decks' results are the file's, not Table 4's
         return {}
     return dynamic_amplification(table4, static, static.self_weight)
 
 
+def amplification_for(
+    scenario: Scenario, histories: Mapping[str, np.ndarray], load_model: str | None = None
+) -> dict[str, float]:
+    """Dynamic amplification of each Table 4 quantity [-]: max |dynamic - self weight| over
+    max |static train response|; NaN where the static response is zero."""
+    return _amplification(histories, static_response_for(scenario, load_model))
+
+
 def assess_passage(
-    scenario: Scenario,
     histories: Mapping[str, np.ndarray],
     *,
+    bridge: Bridge | ImportedBridge,
+    train: Train,
+    gravity: float,
+    quasi_static: QuasiStaticOptions,
+    passage: PassageOptions,
     deck_acceleration: DeckAcceleration,
     carbody_acceleration: float | None,
-    load_model: str | None = None,
     span_deflections: list[tuple[np.ndarray, float]] | None = None,
 ) -> Assessment:
-    """Judge a passage's results against the scenario's code (see the module docstring).
+    """Judge a passage's results against the code of its ``[quasi_static]`` table (see the
+    module docstring).
 
     Parameters
     ----------
-    scenario : Scenario
     histories : mapping
         The passage's result histories (at least Table 4's) [SI].
+    bridge : Bridge or ImportedBridge
+        The deck the train crossed.
+    train : Train
+        The train.
+    gravity : float
+        Gravitational acceleration [m/s^2].
+    quasi_static : QuasiStaticOptions
+        The scenario's ``[quasi_static]`` table: the impact code, the lateral force, the track
+        form and the comfort level of the checks.
+    passage : PassageOptions
+        The ``[passage]`` table the passage ran with: its load model, load height and scheme.
     deck_acceleration : DeckAcceleration
         Its peak deck acceleration.
     carbody_acceleration : float or None
         Its cars' peak vertical carbody acceleration [m/s^2]; None when no vehicle body has the
         role ``"carbody"`` (the comfort check then does not apply).
-    load_model : {"condensed", "wheels"}, optional
-        The passage's load model, when not the scenario's.
     span_deflections : list of (numpy.ndarray, float), optional
         A deck of several spans: each span's middle's deflection history, the train's part
         [m], with the span's length [m]; the deflection check takes the span whose peak is the
         largest fraction of its length (Table 4's mid-span is then a pier or a joint).
     """
-    span = scenario.bridge.geometry.span_length
-    quasi_static = quasi_static_for(scenario, load_model)
-    static = static_response_for(scenario, load_model)
-    amplification = amplification_for(scenario, histories, load_model)
+    span = bridge.geometry.span_length
+    design = _quasi_static(bridge, train, gravity, quasi_static, passage)
+    static = _static_response_in(bridge, train, gravity, passage)
+    amplification = _amplification(histories, static)
     if span_deflections:
         deflection, deflected_span = max(
             span_deflections, key=lambda d: np.max(np.abs(d[0])) / d[1]
@@ -224,12 +258,10 @@ def assess_passage(
         self_weight_deflection=weight,
         span_length=deflected_span,
         carbody_acceleration=carbody_acceleration,
-        track=scenario.quasi_static.track,
-        comfort=scenario.quasi_static.comfort,
-        no_carbody_reason=(
-            f"no body of vehicle {scenario.train.vehicle.name!r} has the role 'carbody'"
-        ),
+        track=quasi_static.track,
+        comfort=quasi_static.comfort,
+        no_carbody_reason=f"no body of vehicle {train.vehicle.name!r} has the role 'carbody'",
     )
     return Assessment(
-        quasi_static, static, amplification, compare_with_codes(amplification, span), checks
+        design, static, amplification, compare_with_codes(amplification, span), checks
     )
