@@ -77,6 +77,7 @@ _TORSION = (3, 9)
 _LATERAL = (1, 5, 7, 11)  # uy_a, rz_a, uy_b, rz_b: rz = +dv/dx
 _VERTICAL = (2, 4, 8, 10)  # uz_a, ry_a, uz_b, ry_b: ry = -dw/dx
 _VERTICAL_SIGNS = np.array([1.0, -1.0, 1.0, -1.0])
+_VERTICAL_FLIP = np.outer(_VERTICAL_SIGNS, _VERTICAL_SIGNS)  # the x-z plane's Hermite blocks
 
 
 def _bending_stiffness(bending_stiffness: float, length: float) -> np.ndarray:
@@ -176,64 +177,102 @@ def element_matrices(
         12x12 element stiffness matrix [N/m, N, N m].
     mass : numpy.ndarray
         12x12 consistent element mass matrix [kg, kg m, kg m^2].
+
+    Raises
+    ------
+    ParameterError
+        A value not positive (``bending_mass_inertia``: negative, or not positive with
+        ``"table"``), or an unknown reading.
     """
-    for name, value, unit in (
-        ("length", length, "m"),
-        ("elastic_modulus", elastic_modulus, "N/m^2"),
-        ("shear_modulus", shear_modulus, "N/m^2"),
-        ("area", area, "m^2"),
-        ("vertical_bending_inertia", vertical_bending_inertia, "m^4"),
-        ("lateral_bending_inertia", lateral_bending_inertia, "m^4"),
-        ("torsion_constant", torsion_constant, "m^4"),
-        ("mass_per_length", mass_per_length, "kg/m"),
-        ("torsional_mass_inertia", torsional_mass_inertia, "kg m^2/m"),
-    ):
-        number(name, value, unit, "positive")
-    number("bending_mass_inertia", bending_mass_inertia, "kg m^2/m", "non_negative")
-    choice("rotary_inertia", rotary_inertia, ROTARY_INERTIA_READINGS)
-    if rotary_inertia == "table" and bending_mass_inertia <= 0:
-        raise ParameterError(
-            "bending_mass_inertia must be > 0 [kg m^2/m] with rotary_inertia='table', "
-            f"got {bending_mass_inertia!r}"
-        )
+    element = _Element(**locals())  # every argument by its name, checked
+    return element.stiffness(), element.mass()
 
-    density = mass_per_length / area
-    if rotary_inertia == "none":
-        vertical_rotary, lateral_rotary = 0.0, 0.0
-    elif rotary_inertia == "section":
-        vertical_rotary = density * vertical_bending_inertia
-        lateral_rotary = density * lateral_bending_inertia
-    else:
-        vertical_rotary = bending_mass_inertia
-        lateral_rotary = density * lateral_bending_inertia
 
-    stiffness = np.zeros((_ELEMENT_DOFS, _ELEMENT_DOFS))
-    mass = np.zeros((_ELEMENT_DOFS, _ELEMENT_DOFS))
-    axial = np.ix_(_AXIAL, _AXIAL)
-    torsion = np.ix_(_TORSION, _TORSION)
-    lateral = np.ix_(_LATERAL, _LATERAL)
-    vertical = np.ix_(_VERTICAL, _VERTICAL)
+_POSITIVE_ELEMENT_VALUES = (
+    ("length", "m"),
+    ("elastic_modulus", "N/m^2"),
+    ("shear_modulus", "N/m^2"),
+    ("area", "m^2"),
+    ("vertical_bending_inertia", "m^4"),
+    ("lateral_bending_inertia", "m^4"),
+    ("torsion_constant", "m^4"),
+    ("mass_per_length", "kg/m"),
+    ("torsional_mass_inertia", "kg m^2/m"),
+)
+"""The element's values that must be positive, with their units (the rest may be zero)."""
 
-    stiffness[axial] = _two_node_rod(elastic_modulus * area, length, mass=False)
-    mass[axial] = _two_node_rod(mass_per_length, length, mass=True)
-    stiffness[torsion] = _two_node_rod(shear_modulus * torsion_constant, length, mass=False)
-    mass[torsion] = _two_node_rod(torsional_mass_inertia, length, mass=True)
 
-    stiffness[lateral] = _bending_stiffness(elastic_modulus * lateral_bending_inertia, length)
-    mass[lateral] = _bending_translational_mass(mass_per_length, length)
-    if lateral_rotary > 0:
-        mass[lateral] += _bending_rotary_mass(lateral_rotary, length)
+@dataclass(frozen=True, slots=True)
+class _Element:
+    """The arguments of :func:`element_matrices`, checked (same names and units), and the
+    element's matrices from them."""
 
-    # x-z plane: the same Hermite matrices with the rotation sign flipped (ry = -dw/dx)
-    flip = np.outer(_VERTICAL_SIGNS, _VERTICAL_SIGNS)
-    stiffness[vertical] = flip * _bending_stiffness(
-        elastic_modulus * vertical_bending_inertia, length
-    )
-    vertical_mass = _bending_translational_mass(mass_per_length, length)
-    if vertical_rotary > 0:
-        vertical_mass = vertical_mass + _bending_rotary_mass(vertical_rotary, length)
-    mass[vertical] = flip * vertical_mass
-    return stiffness, mass
+    length: float
+    elastic_modulus: float
+    shear_modulus: float
+    area: float
+    vertical_bending_inertia: float
+    lateral_bending_inertia: float
+    torsion_constant: float
+    mass_per_length: float
+    torsional_mass_inertia: float
+    bending_mass_inertia: float
+    rotary_inertia: RotaryInertia
+
+    def __post_init__(self) -> None:
+        for name, unit in _POSITIVE_ELEMENT_VALUES:
+            number(name, getattr(self, name), unit, "positive")
+        number("bending_mass_inertia", self.bending_mass_inertia, "kg m^2/m", "non_negative")
+        choice("rotary_inertia", self.rotary_inertia, ROTARY_INERTIA_READINGS)
+        if self.rotary_inertia == "table" and self.bending_mass_inertia <= 0:
+            raise ParameterError(
+                "bending_mass_inertia must be > 0 [kg m^2/m] with rotary_inertia='table', "
+                f"got {self.bending_mass_inertia!r}"
+            )
+
+    def rotary_inertias(self) -> tuple[float, float]:
+        """The bending rotary inertia per length of the reading, (vertical, lateral)
+        [kg m^2/m]: none; rho I in each plane (rho = m / A); or Ir_y and rho I_lat."""
+        density = self.mass_per_length / self.area
+        if self.rotary_inertia == "none":
+            return 0.0, 0.0
+        if self.rotary_inertia == "section":
+            return density * self.vertical_bending_inertia, density * self.lateral_bending_inertia
+        return self.bending_mass_inertia, density * self.lateral_bending_inertia
+
+    def stiffness(self) -> np.ndarray:
+        """The 12x12 stiffness: the axial and torsional rods, the two bending planes (the x-z
+        plane's rotation sign flipped, ry = -dw/dx) [N/m, N, N m]."""
+        length, modulus = self.length, self.elastic_modulus
+        stiffness = np.zeros((_ELEMENT_DOFS, _ELEMENT_DOFS))
+        stiffness[np.ix_(_AXIAL, _AXIAL)] = _two_node_rod(modulus * self.area, length, mass=False)
+        torsional = self.shear_modulus * self.torsion_constant
+        stiffness[np.ix_(_TORSION, _TORSION)] = _two_node_rod(torsional, length, mass=False)
+        lateral = _bending_stiffness(modulus * self.lateral_bending_inertia, length)
+        stiffness[np.ix_(_LATERAL, _LATERAL)] = lateral
+        vertical = _bending_stiffness(modulus * self.vertical_bending_inertia, length)
+        stiffness[np.ix_(_VERTICAL, _VERTICAL)] = _VERTICAL_FLIP * vertical
+        return stiffness
+
+    def mass(self) -> np.ndarray:
+        """The 12x12 consistent mass: the rods, each bending plane's translational mass with
+        the reading's rotary inertia (the x-z plane's rotation sign flipped)
+        [kg, kg m, kg m^2]."""
+        length, per_length = self.length, self.mass_per_length
+        vertical_rotary, lateral_rotary = self.rotary_inertias()
+        mass = np.zeros((_ELEMENT_DOFS, _ELEMENT_DOFS))
+        mass[np.ix_(_AXIAL, _AXIAL)] = _two_node_rod(per_length, length, mass=True)
+        torsional = _two_node_rod(self.torsional_mass_inertia, length, mass=True)
+        mass[np.ix_(_TORSION, _TORSION)] = torsional
+        lateral = np.ix_(_LATERAL, _LATERAL)
+        mass[lateral] = _bending_translational_mass(per_length, length)
+        if lateral_rotary > 0:
+            mass[lateral] += _bending_rotary_mass(lateral_rotary, length)
+        vertical = _bending_translational_mass(per_length, length)
+        if vertical_rotary > 0:
+            vertical = vertical + _bending_rotary_mass(vertical_rotary, length)
+        mass[np.ix_(_VERTICAL, _VERTICAL)] = _VERTICAL_FLIP * vertical
+        return mass
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:
@@ -254,6 +293,85 @@ def _assembled(
     ).tocsr()
     matrix.eliminate_zeros()
     return matrix
+
+
+def _check_beam_inputs(bridge: Bridge, rotary_inertia: RotaryInertia) -> None:
+    """Refuse what is not a :class:`Bridge`, an unknown reading, and ``"table"`` on a section
+    without ``bending_mass_inertia``."""
+    if not isinstance(bridge, Bridge):
+        raise ParameterError(f"bridge must be a railbridge Bridge, got {type(bridge).__name__}")
+    choice("rotary_inertia", rotary_inertia, ROTARY_INERTIA_READINGS)
+    if rotary_inertia == "table" and bridge.section.bending_mass_inertia is None:
+        raise ParameterError(
+            f"rotary_inertia = 'table' needs the section's bending_mass_inertia [kg m^2/m] "
+            f"(the paper's Ir_y; [section] bending_mass_inertia of a bridge file), which "
+            f"{bridge.meta.name!r} does not give"
+        )
+
+
+def _element_blocks(
+    bridge: Bridge, positions: np.ndarray, rotary_inertia: RotaryInertia
+) -> tuple[np.ndarray, np.ndarray]:
+    """Each element's (stiffness, mass) between the nodes at ``positions`` [m], as two
+    (n_elements, 12, 12) arrays: one pair computed per distinct element length (one for a single
+    span), a read-only view of it when all the elements are alike."""
+    material, section = bridge.material, bridge.section
+    lengths = np.round(np.diff(positions), 12)
+    distinct: dict[float, tuple[np.ndarray, np.ndarray]] = {}
+    for length in np.unique(lengths):
+        distinct[float(length)] = element_matrices(
+            length=float(length),
+            elastic_modulus=material.elastic_modulus,
+            shear_modulus=material.shear_modulus,
+            area=section.area,
+            vertical_bending_inertia=section.vertical_bending_inertia,
+            lateral_bending_inertia=section.lateral_bending_inertia,
+            torsion_constant=section.torsion_constant,
+            mass_per_length=section.mass_per_length,
+            torsional_mass_inertia=section.torsional_mass_inertia,
+            bending_mass_inertia=section.bending_mass_inertia or 0.0,
+            rotary_inertia=rotary_inertia,
+        )
+    pairs = [distinct[float(length)] for length in lengths]
+    if len(distinct) == 1:
+        shape = (lengths.size, _ELEMENT_DOFS, _ELEMENT_DOFS)
+        return np.broadcast_to(pairs[0][0], shape), np.broadcast_to(pairs[0][1], shape)
+    return np.stack([k for k, _ in pairs]), np.stack([m for _, m in pairs])
+
+
+def _assembled_pair(
+    element_stiffness: np.ndarray, element_mass: np.ndarray, size: int
+) -> tuple[scipy.sparse.csr_matrix, scipy.sparse.csr_matrix]:
+    """The global (stiffness, mass) of ``size`` DOFs from the elements' blocks, element k
+    joining nodes k + 1 and k + 2."""
+    indices = np.arange(element_stiffness.shape[0])[:, np.newaxis] * DOFS_PER_NODE + np.arange(
+        _ELEMENT_DOFS
+    )
+    rows = np.repeat(indices, _ELEMENT_DOFS, axis=1).ravel()
+    columns = np.tile(indices, (1, _ELEMENT_DOFS)).ravel()
+    return (
+        _assembled(element_stiffness, rows, columns, size),
+        _assembled(element_mass, rows, columns, size),
+    )
+
+
+def _bearing_dofs(bridge: Bridge, positions: np.ndarray) -> tuple[np.ndarray, tuple[str, ...]]:
+    """The global indices of the DOFs the bearings hold (the start, the piers from the start,
+    the end: each at the node nearest its support position [m]) and their names
+    (``"start uz"``, ``"pier 1 uz"``, ...)."""
+    nodes = [int(np.argmin(np.abs(positions - x))) + 1 for x in bridge.geometry.support_positions]
+    supports = bridge.supports
+    held = (
+        [("start", nodes[0], supports.start)]
+        + [(f"pier {k}", node, supports.intermediate) for k, node in enumerate(nodes[1:-1], 1)]
+        + [("end", nodes[-1], supports.end)]
+    )
+    constrained, names = [], []
+    for support, node, dofs in held:
+        for dof_name in dofs:
+            constrained.append((node - 1) * DOFS_PER_NODE + DOF_NAMES.index(dof_name))
+            names.append(f"{support} {dof_name}")
+    return np.array(constrained, dtype=int), tuple(names)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -314,67 +432,12 @@ class BeamModel:
         ParameterError
             For ``"table"`` on a section without ``bending_mass_inertia``.
         """
-        if not isinstance(bridge, Bridge):
-            raise ParameterError(f"bridge must be a railbridge Bridge, got {type(bridge).__name__}")
-        choice("rotary_inertia", rotary_inertia, ROTARY_INERTIA_READINGS)
-        section, geometry = bridge.section, bridge.geometry
-        if rotary_inertia == "table" and section.bending_mass_inertia is None:
-            raise ParameterError(
-                f"rotary_inertia = 'table' needs the section's bending_mass_inertia [kg m^2/m] "
-                f"(the paper's Ir_y; [section] bending_mass_inertia of a bridge file), which "
-                f"{bridge.meta.name!r} does not give"
-            )
-        positions = np.array(geometry.node_positions)
-        lengths = np.diff(positions)
-        # one pair of matrices per distinct element length (one for a single span)
-        distinct: dict[float, tuple[np.ndarray, np.ndarray]] = {}
-        for length in np.unique(np.round(lengths, 12)):
-            distinct[float(length)] = element_matrices(
-                length=float(length),
-                elastic_modulus=bridge.material.elastic_modulus,
-                shear_modulus=bridge.material.shear_modulus,
-                area=section.area,
-                vertical_bending_inertia=section.vertical_bending_inertia,
-                lateral_bending_inertia=section.lateral_bending_inertia,
-                torsion_constant=section.torsion_constant,
-                mass_per_length=section.mass_per_length,
-                torsional_mass_inertia=section.torsional_mass_inertia,
-                bending_mass_inertia=section.bending_mass_inertia or 0.0,
-                rotary_inertia=rotary_inertia,
-            )
-        number_of_elements = geometry.number_of_elements
-        pairs = [distinct[float(length)] for length in np.round(lengths, 12)]
-        if len(distinct) == 1:  # a view of one pair, as before
-            element_stiffness = np.broadcast_to(pairs[0][0], (number_of_elements, 12, 12))
-            element_mass = np.broadcast_to(pairs[0][1], (number_of_elements, 12, 12))
-        else:
-            element_stiffness = np.stack([k for k, _ in pairs])
-            element_mass = np.stack([m for _, m in pairs])
-        size = geometry.number_of_nodes * DOFS_PER_NODE
-        indices = np.arange(number_of_elements)[:, np.newaxis] * DOFS_PER_NODE + np.arange(
-            _ELEMENT_DOFS
-        )
-        row_index = np.repeat(indices, _ELEMENT_DOFS, axis=1).ravel()
-        col_index = np.tile(indices, (1, _ELEMENT_DOFS)).ravel()
-        stiffness = _assembled(element_stiffness, row_index, col_index, size)
-        mass = _assembled(element_mass, row_index, col_index, size)
-
-        supports = geometry.support_positions
-        nodes = [int(np.argmin(np.abs(positions - x))) + 1 for x in supports]
-        held = (
-            [("start", nodes[0], bridge.supports.start)]
-            + [
-                (f"pier {k}", node, bridge.supports.intermediate)
-                for k, node in enumerate(nodes[1:-1], start=1)
-            ]
-            + [("end", nodes[-1], bridge.supports.end)]
-        )
-        constrained, names = [], []
-        for support, node, dofs in held:
-            for dof_name in dofs:
-                constrained.append((node - 1) * DOFS_PER_NODE + DOF_NAMES.index(dof_name))
-                names.append(f"{support} {dof_name}")
-        constrained_dofs = np.array(constrained, dtype=int)
+        _check_beam_inputs(bridge, rotary_inertia)
+        positions = np.array(bridge.geometry.node_positions)
+        element_stiffness, element_mass = _element_blocks(bridge, positions, rotary_inertia)
+        size = bridge.geometry.number_of_nodes * DOFS_PER_NODE
+        stiffness, mass = _assembled_pair(element_stiffness, element_mass, size)
+        constrained_dofs, names = _bearing_dofs(bridge, positions)
         free_dofs = np.setdiff1d(np.arange(size), constrained_dofs)
         return cls(
             node_positions=_read_only(positions),
@@ -382,7 +445,7 @@ class BeamModel:
             stiffness_matrix=stiffness,
             constrained_dofs=_read_only(constrained_dofs),
             free_dofs=_read_only(free_dofs),
-            constrained_names=tuple(names),
+            constrained_names=names,
             element_stiffness=_read_only(element_stiffness),
             element_mass=_read_only(element_mass),
             rotary_inertia=rotary_inertia,
