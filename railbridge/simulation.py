@@ -402,49 +402,80 @@ def solve_newmark(
         If Exudyn's solver (or the pre-step function) fails.
     """
     visited = np.arange(number_of_steps + 1) if grid is None else np.asarray(grid)
-    if inputs:
-        dense, sparse = input_schedule(inputs, visited)
-        per_second = 1.0 / time_step
-        last = number_of_steps
-        set_parameter = mbs.SetObjectParameter
-        nothing: list[tuple[int, str, Any]] = []
-        at = sparse.get
-
-        def exudyn_pre_step(main_system: Any, t: float) -> bool:
-            index = int(t * per_second + 0.5)
-            if index > last:
-                index = last
-            for item, parameter, values in dense:
-                set_parameter(item, parameter, values[index])
-            for item, parameter, value in at(index, nothing):
-                set_parameter(item, parameter, value)
-            return True
-
+    pre_step = _pre_step(mbs, inputs, visited, time_step, number_of_steps) if inputs else None
     mbs.Assemble()
     if after_assemble is not None:
         # before the pre-step function exists: Exudyn's static solver calls it too, with a
         # pseudo-time 0 ... 1 s, which would set the inputs of a later step
         after_assemble()
-    if inputs:
-        mbs.SetPreStepUserFunction(exudyn_pre_step)
+    segments = None if grid is None else step_segments(visited)
+    success = _solve_quietly(mbs, settings, pre_step, segments, time_step, what)
+    if success is False:
+        raise SimulationError(f"{what} failed (Exudyn's solver returned False)")
+
+
+def _pre_step(
+    mbs: Any,
+    inputs: Sequence[tuple[int, str, Any]],
+    visited: np.ndarray,
+    time_step: float,
+    last: int,
+) -> Callable[[Any, float], bool]:
+    """The pre-step function that sets the inputs (:func:`solve_newmark`'s ``inputs``) at the
+    steps ``visited`` of ``time_step`` [s]: each step's entry, read from the time Exudyn passes,
+    the step ``last`` at most; nothing else."""
+    dense, sparse = input_schedule(inputs, visited)
+    per_second = 1.0 / time_step
+    set_parameter = mbs.SetObjectParameter
+    nothing: list[tuple[int, str, Any]] = []
+    at = sparse.get
+
+    def exudyn_pre_step(main_system: Any, t: float) -> bool:
+        index = int(t * per_second + 0.5)
+        if index > last:
+            index = last
+        for item, parameter, values in dense:
+            set_parameter(item, parameter, values[index])
+        for item, parameter, value in at(index, nothing):
+            set_parameter(item, parameter, value)
+        return True
+
+    return exudyn_pre_step
+
+
+def _solve_quietly(
+    mbs: Any,
+    settings: Any,
+    pre_step: Callable[[Any, float], bool] | None,
+    segments: list[tuple[int, int, int]] | None,
+    time_step: float,
+    what: str,
+) -> bool:
+    """Step the assembled system with ``pre_step`` (if any), every step or run by run of the
+    ``segments`` (:func:`step_segments`), Exudyn's banners silenced; return Exudyn's success.
+
+    Raises
+    ------
+    SimulationError
+        If Exudyn's solver or the pre-step function raises (naming ``what``).
+    """
+    if pre_step is not None:
+        mbs.SetPreStepUserFunction(pre_step)
     printing = exu.config.printToConsole
     exu.config.printToConsole = False  # Exudyn's banners: our error says what failed
     try:
-        if grid is None:
-            success = mbs.SolveDynamic(settings, storeSolver=False)
-        else:
-            success = _solve_segments(mbs, settings, step_segments(visited), time_step)
+        if segments is None:
+            return mbs.SolveDynamic(settings, storeSolver=False)
+        return _solve_segments(mbs, settings, segments, time_step)
     except (exu.ExudynError, RuntimeError) as error:  # a failing pre-step: a RuntimeError
         raise SimulationError(f"{what} failed: {_explained(error)}") from error
     finally:
         exu.config.printToConsole = printing
-        if inputs:
+        if pre_step is not None:
             # the system holds the function and the function the system: a cycle through C++
             # that Python's collector cannot see, which kept every solved system (its sensors,
             # its inputs) alive: 20 MB a scenario in a sweep worker
             mbs.SetPreStepUserFunction(0)
-    if success is False:
-        raise SimulationError(f"{what} failed (Exudyn's solver returned False)")
 
 
 def _explained(error: BaseException) -> str:
