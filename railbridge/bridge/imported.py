@@ -363,6 +363,36 @@ def load_modes(path: str | Path) -> ImportedModes:
         frequency or modal mass.
     """
     path = Path(path)
+    document = _modes_document(path)
+    span, stations, joints, counting = _deck_stations(document, path)
+    frequencies, masses, ratios, shapes = _mode_table(document["modes"], path, stations.size)
+    sections, reactions = _named_results(document, path, span, frequencies.size)
+    influence = _influence_lines(document, path, sections, reactions, stations.size)
+    meta = document.get("meta") or {}
+    return ImportedModes(
+        name=str(meta.get("name", path.stem)),
+        source=str(meta.get("source", "")),
+        span_length=span,
+        stations=stations,
+        frequencies=frequencies,
+        modal_masses=masses,
+        damping_ratios=ratios,
+        vertical=shapes["vertical_m"],
+        lateral=shapes["lateral_m"],
+        rotation=shapes["rotation_rad"],
+        sections=sections,
+        reactions=reactions,
+        influence=influence["vertical"],
+        lateral_influence=influence["lateral"],
+        torque_influence=influence["torque"],
+        joints=joints,
+        counting=counting,
+    )
+
+
+def _modes_document(path: Path) -> dict[str, Any]:
+    """The modes file's JSON object, its top keys known, its format this one's, and the span,
+    the stations and the modes given."""
     try:
         document = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
@@ -375,6 +405,15 @@ def load_modes(path: str | Path) -> ImportedModes:
     for key in ("span_length_m", "stations_m", "modes"):
         if key not in document:
             raise ParameterError(f"{path}: missing key {key!r}")
+    return document
+
+
+def _deck_stations(
+    document: dict[str, Any], path: Path
+) -> tuple[float, np.ndarray, tuple[float, ...], float | None]:
+    """The deck's span [m], its stations (increasing, covering the span) [m], its joints
+    (inside the deck, each between two stations) [m] and its counting frequency (None when the
+    file gives none) [Hz]."""
     span = _number(document["span_length_m"], f"{path}: span_length_m", "m")
     stations = _numbers(document["stations_m"], f"{path}: stations_m")
     if stations.size < 2 or np.any(np.diff(stations) <= 0):
@@ -399,10 +438,18 @@ def load_modes(path: str | Path) -> ImportedModes:
         between = np.searchsorted(stations, x)
         if not 0 < between < stations.size or np.any(np.isclose(stations, x, rtol=0, atol=0)):
             raise ParameterError(f"{path}: joints_m {x:g} m must lie between two stations [m]")
-    raw_modes = document["modes"]
+    return span, stations, joints, counting
+
+
+def _mode_table(
+    raw_modes: Any, path: Path, n_s: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, np.ndarray]]:
+    """The modes' frequencies [Hz] (increasing), modal masses [kg], damping ratios [-] (None
+    when no mode gives one; every mode or none must) and shapes at the ``n_s`` stations
+    (``"vertical_m"``, ``"lateral_m"``, ``"rotation_rad"``; zero where a mode gives none)."""
     if not isinstance(raw_modes, list) or not raw_modes:
         raise ParameterError(f"{path}: modes must be a non-empty list of modes")
-    n_s, n = stations.size, len(raw_modes)
+    n = len(raw_modes)
     frequencies, masses, ratios = np.empty(n), np.empty(n), []
     shapes = {key: np.zeros((n_s, n)) for key in ("vertical_m", "lateral_m", "rotation_rad")}
     for j, mode in enumerate(raw_modes):
@@ -427,6 +474,14 @@ def load_modes(path: str | Path) -> ImportedModes:
         raise ParameterError(f"{path}: give damping_ratio for every mode or for none")
     if np.any(np.diff(frequencies) < 0):
         raise ParameterError(f"{path}: the modes must be in increasing frequency")
+    return frequencies, masses, np.array(ratios) if ratios else None, shapes
+
+
+def _named_results(
+    document: dict[str, Any], path: Path, span: float, n: int
+) -> tuple[dict[str, tuple[float, dict[str, np.ndarray]]], dict[str, np.ndarray]]:
+    """The file's named sections (each its x on the deck [m] and its forces per mode [N, N m])
+    and reactions (per mode [N, N m]), each of the ``n`` modes."""
     for key in ("meta", "sections", "reactions_N"):
         if not isinstance(document.get(key) or {}, dict):
             raise ParameterError(f"{path}: {key} must be an object (names to values)")
@@ -445,6 +500,18 @@ def load_modes(path: str | Path) -> ImportedModes:
         str(name): _numbers(values, f"{path}: reactions_N[{name!r}]", n)
         for name, values in (document.get("reactions_N") or {}).items()
     }
+    return sections, reactions
+
+
+def _influence_lines(
+    document: dict[str, Any],
+    path: Path,
+    sections: dict[str, tuple[float, dict[str, np.ndarray]]],
+    reactions: dict[str, np.ndarray],
+    n_s: int,
+) -> dict[str, dict[str, np.ndarray]]:
+    """The influence lines at the ``n_s`` stations, by kind of unit load (``"vertical"``,
+    ``"lateral"``, ``"torque"``), each of a section force or reaction the file names."""
     known = {f"{name} {key}" for name, (_, forces) in sections.items() for key in forces}
     known |= set(reactions)
     influence: dict[str, dict[str, np.ndarray]] = {}
@@ -460,26 +527,7 @@ def load_modes(path: str | Path) -> ImportedModes:
                     f"{suggest(str(name), sorted(known))}"
                 )
             lines[str(name)] = _numbers(values, f"{path}: {key}[{name!r}]", n_s)
-    meta = document.get("meta") or {}
-    return ImportedModes(
-        name=str(meta.get("name", path.stem)),
-        source=str(meta.get("source", "")),
-        span_length=span,
-        stations=stations,
-        frequencies=frequencies,
-        modal_masses=masses,
-        damping_ratios=np.array(ratios) if ratios else None,
-        vertical=shapes["vertical_m"],
-        lateral=shapes["lateral_m"],
-        rotation=shapes["rotation_rad"],
-        sections=sections,
-        reactions=reactions,
-        influence=influence["vertical"],
-        lateral_influence=influence["lateral"],
-        torque_influence=influence["torque"],
-        joints=joints,
-        counting=counting,
-    )
+    return influence
 
 
 @dataclass(frozen=True, slots=True)
@@ -674,13 +722,34 @@ def load_imported_bridge(path: Path, document: dict[str, Any]) -> ImportedBridge
     meta = build_table(Meta, document["meta"], path, "meta")
     source = build_table(ModesSource, document["modes"], path, "modes")
     geometry = build_table(ImportedGeometry, document.get("geometry", {}), path, "geometry")
+    file = _modes_path(path, source)
+    deck = load_modes(file)
+    _check_extent(path, geometry, deck.span_length)
+    _check_damping(path, source, file, deck)
+    return ImportedBridge(
+        meta=meta,
+        modes=source,
+        geometry=dataclasses_replace(geometry, span_length=deck.span_length),
+        modes_sha256=hashlib.sha256(file.read_bytes()).hexdigest(),
+        deck=deck,
+        path=path,
+    )
+
+
+def _modes_path(path: Path, source: ModesSource) -> Path:
+    """The ``[modes] file`` of the bridge file at ``path`` (relative to it unless absolute),
+    which must exist."""
     file = Path(source.file)
     if not file.is_absolute():
         file = path.parent / file
     if not file.is_file():
         raise ParameterError(f"{path}: [modes] file = {source.file!r}: no such file ({file})")
-    deck = load_modes(file)
-    span = deck.span_length
+    return file
+
+
+def _check_extent(path: Path, geometry: ImportedGeometry, span: float) -> None:
+    """Refuse a ``[geometry] span_length`` other than the modes file's ``span`` [m], and
+    supports that do not run from 0 to it."""
     if geometry.span_length is not None and not math.isclose(
         geometry.span_length, span, rel_tol=1e-9
     ):
@@ -697,6 +766,11 @@ def load_imported_bridge(path: Path, document: dict[str, Any]) -> ImportedBridge
             f"{path}: [geometry] supports must run from 0 to the span, {span:g} m, got "
             f"{list(supports)} [m]"
         )
+
+
+def _check_damping(path: Path, source: ModesSource, file: Path, deck: ImportedModes) -> None:
+    """Refuse a deck damped nowhere; warn when ``[modes] damping_ratio`` sets aside the modes
+    file's per-mode ratios (the warning points at :func:`load_imported_bridge`'s caller)."""
     if source.damping_ratio is None and deck.damping_ratios is None:
         raise ParameterError(
             f"{path}: [modes] damping_ratio is not given and the modes file {file.name!r} gives "
@@ -707,16 +781,8 @@ def load_imported_bridge(path: Path, document: dict[str, Any]) -> ImportedBridge
             f"{file}: every mode's damping_ratio is given but unused: {path} [modes] "
             f"damping_ratio = {source.damping_ratio!r} applies to every mode",
             UnusedParameterWarning,
-            stacklevel=2,
+            stacklevel=3,
         )
-    return ImportedBridge(
-        meta=meta,
-        modes=source,
-        geometry=dataclasses_replace(geometry, span_length=span),
-        modes_sha256=hashlib.sha256(file.read_bytes()).hexdigest(),
-        deck=deck,
-        path=path,
-    )
 
 
 FORCE_KEYS = {"N": "N_N", "Vy": "Vy_N", "Vz": "Vz_N", "T": "T_N_m", "My": "My_N_m", "Mz": "Mz_N_m"}

@@ -6,6 +6,14 @@ eigen-analysis (``ops.eigen``) and each mode's uy, uz and rx at those nodes
 unit modal mass (phi^T M phi = 1; the generalised-eigenvalue solvers), so the modal masses are
 1. Needs ``openseespy`` (``pip install 'railbridge[opensees]'``; on Linux it needs the system's
 BLAS and LAPACK libraries).
+
+A mode's section forces and reactions are those of its shape: every node of the model set to the
+mode's eigenvector (``ops.setNodeDisp``), the elements' end forces in global axes
+(``ops.eleResponse(tag, "globalForce")``) and the support reactions (``ops.reactions``,
+``ops.nodeReaction``) read from it. The influence lines are linear static analyses of a unit
+vertical force, lateral force and torque on each node along the track (``ops.analyze`` with a
+``Plain`` pattern, removed after each), the same results read; a model with load patterns of its
+own is refused for them (they would enter every analysis).
 """
 
 from __future__ import annotations
@@ -41,15 +49,7 @@ def export_opensees_modes(
 ) -> ImportedModes:
     """Run the eigen-analysis of the current OpenSeesPy model and take its modes along the
     track, with the section forces and reactions the user names, per mode and (by default)
-    their influence lines.
-
-    A mode's section forces and reactions are those of its shape: every node of the model set
-    to the mode's eigenvector (``ops.setNodeDisp``), the elements' end forces in global axes
-    (``ops.eleResponse(tag, "globalForce")``) and the support reactions (``ops.reactions``,
-    ``ops.nodeReaction``) read from it. The influence lines are linear static analyses of a
-    unit vertical force, lateral force and torque on each node along the track (``ops.analyze``
-    with a ``Plain`` pattern, removed after each), the same results read; a model with load
-    patterns of its own is refused for them (they would enter every analysis).
+    their influence lines (how: the module docstring).
 
     Parameters
     ----------
@@ -81,7 +81,45 @@ def export_opensees_modes(
         rx"``, ...) to have them reported as the Table 4 reactions.
     influence_lines : bool
         Also write the influence lines of the sections and reactions.
+
+    Raises
+    ------
+    ParameterError
+        Fewer than two nodes, a bad number of modes, section end or reaction DOF, a model not
+        held against rigid-body motion, load patterns of its own with the influence lines.
     """
+    sections, reactions = _checked_request(node_tags, number_of_modes, sections, reactions)
+    eigenvalues = _eigenvalues(ops, solver, number_of_modes)
+    x = np.array([ops.nodeCoord(tag)[0] for tag in node_tags], dtype=float)
+    stations, shapes = x - x[0], _track_shapes(ops, node_tags, number_of_modes)
+    lines_wanted = influence_lines and bool(sections or reactions)
+    per_mode, lines = _named_results(
+        ops, sections, reactions, node_tags, number_of_modes, lines_wanted
+    )
+    x_of = _section_positions(ops, sections, x[0])
+    if influence_lines and sections:
+        stations, shapes, lines = _with_jumps(stations, shapes, lines, sections, x_of)
+    modes = ImportedModes(
+        name=name,
+        source=source,
+        span_length=float(stations[-1] if span_length is None else span_length),
+        **_modal_fields(stations, eigenvalues, shapes),
+        **_named_fields(per_mode, sections, reactions, x_of, lines),
+    )
+    if path is not None:
+        write_modes(modes, path)
+    return modes
+
+
+def _checked_request(
+    node_tags: list[int],
+    number_of_modes: int,
+    sections: dict[str, tuple[int, str]] | None,
+    reactions: dict[str, tuple[int, str]] | None,
+) -> tuple[dict[str, tuple[int, str]], dict[str, tuple[int, str]]]:
+    """Refuse fewer than two nodes, a number of modes that is not a positive integer, a
+    section's end other than ``"start"`` or ``"end"``, a reaction's unknown DOF; return the
+    named sections and reactions (empty when not given)."""
     if not node_tags or len(node_tags) < 2:
         raise ParameterError("node_tags must name at least two nodes along the track")
     if (
@@ -92,23 +130,6 @@ def export_opensees_modes(
         raise ParameterError(
             f"number_of_modes must be an integer >= 1 [-], got {number_of_modes!r}"
         )
-    eigenvalues = np.asarray(ops.eigen(solver, number_of_modes), dtype=float)
-    if np.any(eigenvalues <= 0):
-        raise ParameterError(
-            f"the OpenSees model has a non-positive eigenvalue ({eigenvalues.min():g}): is it "
-            "held against rigid-body motion?"
-        )
-    x = np.array([ops.nodeCoord(tag)[0] for tag in node_tags], dtype=float)
-    stations = x - x[0]
-    shapes = {
-        dof: np.array(
-            [
-                [ops.nodeEigenvector(tag, mode + 1, number) for mode in range(number_of_modes)]
-                for tag in node_tags
-            ]
-        )
-        for dof, number in OPENSEES_DOFS.items()
-    }
     sections = dict(sections or {})
     reactions = dict(reactions or {})
     for label, (_, end) in sections.items():
@@ -121,13 +142,59 @@ def export_opensees_modes(
             raise ParameterError(
                 f"reactions[{label!r}]: the DOF must be one of {', '.join(ALL_DOFS)}, got {dof!r}"
             )
-    if influence_lines and (sections or reactions) and list(ops.getPatterns()):
+    return sections, reactions
+
+
+def _eigenvalues(ops: Any, solver: str, number_of_modes: int) -> np.ndarray:
+    """The model's lowest eigenvalues omega^2 [1/s^2] (``ops.eigen``), all positive."""
+    eigenvalues = np.asarray(ops.eigen(solver, number_of_modes), dtype=float)
+    if np.any(eigenvalues <= 0):
+        raise ParameterError(
+            f"the OpenSees model has a non-positive eigenvalue ({eigenvalues.min():g}): is it "
+            "held against rigid-body motion?"
+        )
+    return eigenvalues
+
+
+def _track_shapes(ops: Any, node_tags: list[int], number_of_modes: int) -> dict[str, np.ndarray]:
+    """Each mode's uy, uz and rx at the nodes along the track, (nodes, modes) per DOF
+    [mass-normalised: m/sqrt(kg), rad/sqrt(kg)]."""
+    return {
+        dof: np.array(
+            [
+                [ops.nodeEigenvector(tag, mode + 1, number) for mode in range(number_of_modes)]
+                for tag in node_tags
+            ]
+        )
+        for dof, number in OPENSEES_DOFS.items()
+    }
+
+
+def _check_no_patterns(ops: Any) -> None:
+    """Refuse a model with load patterns of its own (they would enter the unit-load analyses)."""
+    if list(ops.getPatterns()):
         raise ParameterError(
             "the OpenSees model has load patterns "
             f"({', '.join(str(tag) for tag in ops.getPatterns())}): the influence lines' unit-load "
             "analyses would include them; remove them (ops.remove('loadPattern', tag)) or give "
             "influence_lines=False"
         )
+
+
+def _named_results(
+    ops: Any,
+    sections: dict[str, tuple[int, str]],
+    reactions: dict[str, tuple[int, str]],
+    node_tags: list[int],
+    number_of_modes: int,
+    influence_lines: bool,
+) -> tuple[list[dict[str, float]], dict[str, dict[str, np.ndarray]]]:
+    """The named results of each mode's shape (every node set to its eigenvector, the model left
+    at rest after) and, with ``influence_lines``, their influence lines at the nodes along the
+    track by kind of unit load (a vertical force, a lateral force, a torque) [per N, per N m];
+    a model with load patterns of its own is then refused."""
+    if influence_lines:
+        _check_no_patterns(ops)
     per_mode = [
         _results(
             ops, sections, reactions, lambda tag, dof, m=mode: ops.nodeEigenvector(tag, m, dof)
@@ -136,43 +203,53 @@ def export_opensees_modes(
     ]
     _rest(ops)
     lines: dict[str, dict[str, np.ndarray]] = {"vertical": {}, "lateral": {}, "torque": {}}
-    if influence_lines and (sections or reactions):
+    if influence_lines:
         for kind, dof in (("vertical", 3), ("lateral", 2), ("torque", 4)):
             rows = [_unit_load_results(ops, sections, reactions, tag, dof) for tag in node_tags]
             lines[kind] = {key: np.array([row[key] for row in rows]) for key in rows[0]}
-    section_keys = [FORCE_KEYS[force] for force in FORCES]
-    x_of = _section_positions(ops, sections, x[0])
-    if influence_lines and sections:
-        stations, shapes, lines = _with_jumps(stations, shapes, lines, sections, x_of)
-    modes = ImportedModes(
-        name=name,
-        source=source,
-        span_length=float(stations[-1] if span_length is None else span_length),
-        stations=stations,
-        frequencies=np.sqrt(eigenvalues) / (2.0 * math.pi),
-        modal_masses=np.ones(number_of_modes),
-        damping_ratios=None,
-        vertical=shapes["uz"],
-        lateral=shapes["uy"],
-        rotation=shapes["rx"],
-        sections={
+    return per_mode, lines
+
+
+def _modal_fields(
+    stations: np.ndarray, eigenvalues: np.ndarray, shapes: dict[str, np.ndarray]
+) -> dict[str, Any]:
+    """The :class:`ImportedModes` fields of the modes: the stations [m], the frequencies [Hz]
+    of the eigenvalues [1/s^2], unit modal masses [kg] (OpenSees's mass-normalised shapes), no
+    damping, the shapes."""
+    return {
+        "stations": stations,
+        "frequencies": np.sqrt(eigenvalues) / (2.0 * math.pi),
+        "modal_masses": np.ones(eigenvalues.size),
+        "damping_ratios": None,
+        "vertical": shapes["uz"],
+        "lateral": shapes["uy"],
+        "rotation": shapes["rx"],
+    }
+
+
+def _named_fields(
+    per_mode: list[dict[str, float]],
+    sections: dict[str, tuple[int, str]],
+    reactions: dict[str, tuple[int, str]],
+    x_of: dict[str, float],
+    lines: dict[str, dict[str, np.ndarray]],
+) -> dict[str, Any]:
+    """The :class:`ImportedModes` fields of the named results: each section's x along the track
+    [m] and six forces per mode [N, N m], each reaction per mode [N, N m], the influence lines."""
+    keys = [FORCE_KEYS[force] for force in FORCES]
+    return {
+        "sections": {
             label: (
                 x_of[label],
-                {
-                    key: np.array([row[f"{label} {key}"] for row in per_mode])
-                    for key in section_keys
-                },
+                {k: np.array([row[f"{label} {k}"] for row in per_mode]) for k in keys},
             )
             for label in sections
         },
-        reactions={label: np.array([row[label] for row in per_mode]) for label in reactions},
-        influence=lines["vertical"],
-        lateral_influence=lines["lateral"],
-        torque_influence=lines["torque"],
-    )
-    if path is not None:
-        write_modes(modes, path)
-    return modes
+        "reactions": {label: np.array([row[label] for row in per_mode]) for label in reactions},
+        "influence": lines["vertical"],
+        "lateral_influence": lines["lateral"],
+        "torque_influence": lines["torque"],
+    }
 
 
 ALL_DOFS = ("ux", "uy", "uz", "rx", "ry", "rz")
