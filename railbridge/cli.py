@@ -65,27 +65,15 @@ logger = logging.getLogger("railbridge")
 
 
 def _modes(args: argparse.Namespace) -> int:
+    """``railbridge modes``: the vehicle's and the beam's modes, the Rayleigh damping, beside
+    the paper's Table 3 where the files name it; the figures and ``modes.json``."""
     from .bridge.beam import beam_model
     from .bridge.damping import bridge_rayleigh
     from .bridge.exudyn_model import exudyn_beam_modes
-    from .bridge.files import load_bridge
     from .output.figures import write_mode_figures
-    from .paper.table3 import compare_table3, format_table3, published_reference
     from .vehicles.modes import vehicle_modes
-    from .vehicles.registry import load_vehicle
 
-    vehicle = load_vehicle(args.vehicle)
-    with warnings.catch_warnings():
-        if args.rotary_inertia == "table":  # the one reading that uses the section's Ir_y
-            warnings.filterwarnings(
-                "ignore", r".*\[section\] bending_mass_inertia = ", UnusedParameterWarning
-            )
-        bridge = load_bridge(args.bridge)
-    if hasattr(bridge, "deck"):
-        raise ParameterError(
-            f"--bridge {args.bridge!r} is a deck of imported modes: `railbridge modes` computes a "
-            "beam's modes (its file's are those of the program that wrote it)"
-        )
+    vehicle, bridge = _modes_inputs(args)
     logger.info(f"railbridge {__version__}: modes of {vehicle.name!r} and {bridge.meta.name!r}")
     car = vehicle_modes(vehicle, gravity=args.gravity, gravity_stiffness=args.gravity_stiffness)
     beam = beam_model(bridge, args.rotary_inertia)
@@ -104,23 +92,9 @@ def _modes(args: argparse.Namespace) -> int:
         ],
         "rayleigh": {"alpha_1_s": rayleigh.alpha, "beta_s": rayleigh.beta},
     }
-    # the paper's columns only for a file that names its published table ([meta] reference)
-    car_table = published_reference(vehicle.parameters.meta, "car")
-    bridge_table = published_reference(bridge.meta, "bridge")
-    comparison: dict[str, Any] = {}
-    if car_table is not None:
-        comparison.update(compare_table3(car, None, car_table))
-    if bridge_table is not None:
-        comparison.update(compare_table3(None, deck, bridge_table))
+    comparison = _print_modes(summary, vehicle, bridge, car, deck)
     if comparison:
         summary["table3"] = comparison
-        print(format_table3(comparison))
-    if car_table is None:
-        for row in summary["vehicle_modes"]:
-            print(f"vehicle mode {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['label']}")
-    if bridge_table is None:
-        for row in summary["bridge_modes"]:
-            print(f"bridge mode  {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['name']}")
     print(f"\nRayleigh damping: alpha = {rayleigh.alpha:.5g} 1/s, beta = {rayleigh.beta:.5g} s")
     output = Path(args.output)
     figures = write_mode_figures(vehicle, car, beam, deck, output)
@@ -129,6 +103,52 @@ def _modes(args: argparse.Namespace) -> int:
     if args.json:
         print(json_text(summary))
     return EXIT_DONE
+
+
+def _modes_inputs(args: argparse.Namespace) -> tuple[Any, Any]:
+    """``modes``' vehicle and bridge (a beam: a deck of imported modes is refused); the unused
+    key warning for ``bending_mass_inertia`` silenced with ``--rotary-inertia table``."""
+    from .bridge.files import load_bridge
+    from .vehicles.registry import load_vehicle
+
+    vehicle = load_vehicle(args.vehicle)
+    with warnings.catch_warnings():
+        if args.rotary_inertia == "table":  # the one reading that uses the section's Ir_y
+            warnings.filterwarnings(
+                "ignore", r".*\[section\] bending_mass_inertia = ", UnusedParameterWarning
+            )
+        bridge = load_bridge(args.bridge)
+    if hasattr(bridge, "deck"):
+        raise ParameterError(
+            f"--bridge {args.bridge!r} is a deck of imported modes: `railbridge modes` computes a "
+            "beam's modes (its file's are those of the program that wrote it)"
+        )
+    return vehicle, bridge
+
+
+def _print_modes(
+    summary: dict[str, Any], vehicle: Any, bridge: Any, car: Any, deck: Any
+) -> dict[str, Any]:
+    """Print the modes: beside the paper's Table 3 for a file that names its published table
+    (``[meta] reference``), else mode by mode; return that comparison ({} without one)."""
+    from .paper.table3 import compare_table3, format_table3, published_reference
+
+    car_table = published_reference(vehicle.parameters.meta, "car")
+    bridge_table = published_reference(bridge.meta, "bridge")
+    comparison: dict[str, Any] = {}
+    if car_table is not None:
+        comparison.update(compare_table3(car, None, car_table))
+    if bridge_table is not None:
+        comparison.update(compare_table3(None, deck, bridge_table))
+    if comparison:
+        print(format_table3(comparison))
+    if car_table is None:
+        for row in summary["vehicle_modes"]:
+            print(f"vehicle mode {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['label']}")
+    if bridge_table is None:
+        for row in summary["bridge_modes"]:
+            print(f"bridge mode  {row['mode']:>2}: {row['frequency_hz']:9.4f} Hz  {row['name']}")
+    return comparison
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -517,14 +537,24 @@ def _study_parser(commands: Any, name: str, help_text: str, handler: Any) -> Non
 
 
 def _parser() -> argparse.ArgumentParser:
-    from .codes.en1990 import TRACK_FORMS
-    from .codes.en1991 import BRIDGE_TYPES
-
+    """The command line: the global options and a subparser per command, each with its handler
+    (``set_defaults(handler=...)``)."""
     parser = argparse.ArgumentParser(prog="railbridge", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"railbridge {__version__}")
     parser.add_argument("--quiet", action="store_true", help="no progress messages on stderr")
     commands = parser.add_subparsers(dest="command", required=True)
+    _modes_parser(commands)
+    _run_parser(commands)
+    _study_parsers(commands)
+    _check_parser(commands)
+    models = commands.add_parser("models", help="list the bundled parameter files")
+    models.set_defaults(handler=_models)
+    _new_parser(commands)
+    return parser
 
+
+def _modes_parser(commands: Any) -> None:
+    """``railbridge modes``: the vehicle's and the bridge's modes (:func:`_modes`)."""
     modes = commands.add_parser("modes", help="modal analysis of a vehicle and a bridge")
     modes.add_argument(
         "--vehicle",
@@ -565,6 +595,9 @@ def _parser() -> argparse.ArgumentParser:
     modes.add_argument("--json", action="store_true", help="print the summary as JSON last")
     modes.set_defaults(handler=_modes)
 
+
+def _run_parser(commands: Any) -> None:
+    """``railbridge run``: a scenario end to end, its results folder (:func:`_run`)."""
     run = commands.add_parser("run", help="run a scenario: cars, bridge passage, results folder")
     run.add_argument("scenario", help="scenario catalogue name or TOML path")
     run.add_argument("--output", help="results folder (default: results/<scenario name>)")
@@ -591,6 +624,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="print the summary as JSON last")
     run.set_defaults(handler=_run)
 
+
+def _study_parsers(commands: Any) -> None:
+    """The studies: ``sweep``, ``worst``, ``monte-carlo``, ``resonance-map``."""
     _study_parser(
         commands, "sweep", "run a grid or list of scenarios; one table (CSV, npz, JSON)", _sweep
     )
@@ -608,10 +644,24 @@ def _parser() -> argparse.ArgumentParser:
         _resonance_map,
     )
 
+
+def _check_parser(commands: Any) -> None:
+    """``railbridge check``: EN 1991-2's dynamic check of a bridge (:func:`_check`)."""
     check = commands.add_parser(
         "check", help="EN 1991-2 dynamic check: every HSLM-A train over the speed range"
     )
     check.add_argument("bridge", help="bridge catalogue name or TOML path")
+    _check_train_options(check)
+    _check_deck_options(check)
+    _check_comfort_options(check)
+    _processes_option(check, "trains")
+    check.add_argument("--output", help="results folder (default: results/check-<bridge>)")
+    check.add_argument("--json", action="store_true", help="print the summary as JSON last")
+    check.set_defaults(handler=_check)
+
+
+def _check_train_options(check: Any) -> None:
+    """``check``'s speeds and trains: the line speed, the speed step, the trains, HSLM-B."""
     check.add_argument(
         "--line-speed-kmh",
         type=float,
@@ -637,6 +687,14 @@ def _parser() -> argparse.ArgumentParser:
         "for the span (railbridge does not carry that figure), e.g. 10:2.5 (default: none; "
         "required for a simply supported span under 7 m)",
     )
+
+
+def _check_deck_options(check: Any) -> None:
+    """``check``'s deck and track: the bridge type, the track form, the damping, LM71's alpha,
+    the maintenance."""
+    from .codes.en1990 import TRACK_FORMS
+    from .codes.en1991 import BRIDGE_TYPES
+
     check.add_argument(
         "--bridge-type",
         choices=BRIDGE_TYPES,
@@ -675,6 +733,10 @@ def _parser() -> argparse.ArgumentParser:
         default="standard",
         help="track maintenance, for the static checks' Phi (Phi2 or Phi3) (default: %(default)s)",
     )
+
+
+def _check_comfort_options(check: Any) -> None:
+    """``check``'s passenger comfort: the vehicle trains, their speed step, the comfort level."""
     check.add_argument(
         "--vehicle-trains",
         help="trains of vehicle models run with their dynamics, coupled to the deck, for the "
@@ -694,14 +756,10 @@ def _parser() -> argparse.ArgumentParser:
         help="EN 1990 A2.4.4.3's comfort level: 'very good', 'good' or 'acceptable' (default: "
         "'%(default)s')",
     )
-    _processes_option(check, "trains")
-    check.add_argument("--output", help="results folder (default: results/check-<bridge>)")
-    check.add_argument("--json", action="store_true", help="print the summary as JSON last")
-    check.set_defaults(handler=_check)
 
-    models = commands.add_parser("models", help="list the bundled parameter files")
-    models.set_defaults(handler=_models)
 
+def _new_parser(commands: Any) -> None:
+    """``railbridge new``: a commented template (:func:`_new`)."""
     new = commands.add_parser(
         "new", help="write a commented parameter file that runs as it is (a template)"
     )
@@ -719,7 +777,6 @@ def _parser() -> argparse.ArgumentParser:
         "plug-in's (default: car15)",
     )
     new.set_defaults(handler=_new)
-    return parser
 
 
 def _configure_logging(quiet: bool) -> logging.Handler:
