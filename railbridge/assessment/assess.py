@@ -244,14 +244,9 @@ def assess_passage(
     design = _quasi_static(bridge, train, gravity, quasi_static, passage)
     static = _static_response_in(bridge, train, gravity, passage)
     amplification = _amplification(histories, static)
-    if span_deflections:
-        deflection, deflected_span = max(
-            span_deflections, key=lambda d: np.max(np.abs(d[0])) / d[1]
-        )
-        weight = 0.0
-    else:
-        deflection, deflected_span = histories["vertical displacement midspan"], span
-        weight = static.self_weight["vertical displacement midspan"]
+    deflection, deflected_span, weight = _checked_deflection(
+        histories, static, span, span_deflections
+    )
     checks = design_checks(
         deck_acceleration=deck_acceleration.peak,
         deflection=deflection,
@@ -265,3 +260,21 @@ def assess_passage(
     return Assessment(
         design, static, amplification, compare_with_codes(amplification, span), checks
     )
+
+
+def _checked_deflection(
+    histories: Mapping[str, np.ndarray],
+    static: QuasiStaticResult,
+    span: float,
+    span_deflections: list[tuple[np.ndarray, float]] | None,
+) -> tuple[np.ndarray, float, float]:
+    """The deflection history the L/600 check reads [m], its span [m] and the self weight's
+    part in it [m]: the span whose peak is the largest fraction of its length (the train's part
+    alone), or Table 4's mid-span (self weight included) on one span."""
+    if span_deflections:
+        deflection, deflected_span = max(
+            span_deflections, key=lambda d: np.max(np.abs(d[0])) / d[1]
+        )
+        return deflection, deflected_span, 0.0
+    weight = static.self_weight["vertical displacement midspan"]
+    return histories["vertical displacement midspan"], span, weight

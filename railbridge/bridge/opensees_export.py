@@ -82,6 +82,11 @@ def export_opensees_modes(
     influence_lines : bool
         Also write the influence lines of the sections and reactions.
 
+    Returns
+    -------
+    ImportedModes
+        The modes file's content (mass-normalised shapes: unit modal masses).
+
     Raises
     ------
     ParameterError
