@@ -830,19 +830,18 @@ def _quiet_pipe() -> int:
 GC_FIRST_THRESHOLD = 10_000
 """The command's process: allocations between two collections of the garbage collector's
 youngest generation (Python's default 700). A run allocates many short-lived objects (the
-figures' artists, the readings' blocks); measured on ``railbridge run paper-n5``, the collector's
-time in the command fell from 0.17 to 0.07 s. Set by :func:`console` only (the process is the
-command's), never on import."""
+figures' artists, the readings' blocks), which a larger threshold collects less often. Set by
+:func:`console` only (the process is the command's), never on import."""
 
 
 def console() -> None:
     """Console-script wrapper: exits with :func:`main`'s status.
 
     The process ends here: its objects are frozen (:func:`gc.freeze`) before it exits, so that
-    the interpreter's final collections do not trace them all once more (0.35 s of the exit of
-    ``railbridge run paper-n5`` measured, 0.03 s frozen). ``atexit`` handlers run as usual;
-    objects left in reference cycles at the exit are not finalized (Python does not promise
-    that either): every command has written and renamed its files before it returns."""
+    the interpreter's final collections do not trace them all once more. ``atexit`` handlers
+    run as usual; objects left in reference cycles at the exit are not finalized (Python does
+    not promise that either): every command has written and renamed its files before it
+    returns."""
     gc.set_threshold(GC_FIRST_THRESHOLD, *gc.get_threshold()[1:])
     status = main(own_process=True)
     gc.freeze()

@@ -422,7 +422,7 @@ class BeamModel:
 
         Parameters
         ----------
-        bridge : railbridge.parameters.Bridge
+        bridge : railbridge.bridge.parameters.Bridge
             The deck (material, section, geometry, supports).
         rotary_inertia : {"none", "section", "table"}
             Bending rotary-inertia reading, see :func:`element_matrices`.

@@ -27,13 +27,14 @@ in the key names, SI)::
       "torque_influence_lines": {...}                                                   # optional
     }
 
-A section's or a reaction's values are each mode's force pattern (the force in the section, or at
-the bearing, when the deck is displaced in that mode's shape by a unit modal coordinate); the
-passage superposes them with the modal coordinates (mode displacement), plus the static
-correction of the modes left out where the file gives the result's influence lines: its static
-value per unit load at each station on the file's line, of an upward vertical force
-(``influence_lines``), a lateral force to +y (``lateral_influence_lines``) and a torque about +x
-(``torque_influence_lines``; an eccentric vertical force is the force on the line and a torque).
+A section's or a reaction's values are each mode's force pattern: the force in the section, or at
+the bearing, when the deck is displaced in that mode's shape by a unit modal coordinate. The
+passage superposes them with the modal coordinates (mode displacement). Where the file gives the
+result's influence lines, it adds the static correction of the modes left out. An influence line
+is the result's static value per unit load at each station on the file's line:
+``influence_lines`` for an upward vertical force, ``lateral_influence_lines`` for a lateral force
+to +y, ``torque_influence_lines`` for a torque about +x (an eccentric vertical force is the force
+on the line and a torque).
 Without them the forces converge more slowly with the number of modes than the displacements.
 :func:`load_modes` checks every key, shape, unit and value before any work.
 

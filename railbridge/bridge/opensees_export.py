@@ -271,11 +271,12 @@ def _with_jumps(
     x_of: dict[str, float],
 ) -> tuple[np.ndarray, dict[str, np.ndarray], dict[str, dict[str, np.ndarray]]]:
     """The stations with one more just inside each section's element
-    (:data:`railbridge.bridge.imported_passage.SECTION_SIDE_OFFSET` from the section's node),
-    where a section force's influence line takes its jump: a unit load of the force's
-    direction on the element at the node changes the element's end force by one (the end's
-    force, K u - f, loses it: -1 at an element's end, +1 at its start in railbridge's sign),
-    every other line and the shapes continuous (read linearly from the nodes)."""
+    (:data:`railbridge.bridge.imported_passage.SECTION_SIDE_OFFSET` from the section's node).
+
+    There a section force's influence line takes its jump. A unit load of the force's direction
+    on the element at the node changes the element's end force by one: the end's force,
+    K u - f, loses it (-1 at an element's end, +1 at its start in railbridge's sign). Every other
+    line, and the shapes, are continuous: read linearly from the nodes."""
     from .imported_passage import SECTION_SIDE_OFFSET
 
     inside = {
