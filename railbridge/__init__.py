@@ -3,14 +3,22 @@
 The main entry points: :func:`load_scenario` and :func:`run_scenario` (the chain of a scenario:
 it computes everything, the code assessment included), :func:`write_results` (its results
 folder), :func:`check_bridge` and :func:`write_check` (the EN 1991-2 dynamic check and its
-folder), :func:`reproduce_table4`, :func:`sweep`, :func:`worst_case` and :func:`resonance_map`
-(studies); the parameter loaders; the value objects. Names that need Exudyn load it on first use,
+folder; trains of axle loads, :func:`hslm_a` and :func:`load_axle_train`; a simply supported
+span from its properties, :class:`SimpleSpan`), :func:`reproduce_table4`, :func:`sweep`,
+:func:`worst_case`, :func:`resonance_map` and :func:`monte_carlo` (studies); the parameter
+loaders; the value objects. Names that need Exudyn load it on first use,
 so that the pure modules import without it.
 """
 
 from __future__ import annotations
 
-from .errors import ParameterError, RailbridgeError, RailbridgeWarning, SimulationError
+from .errors import (
+    ParameterError,
+    RailbridgeError,
+    RailbridgeWarning,
+    SimulationError,
+    UnusedParameterWarning,
+)
 from .lazy import lazy_attributes
 from .loads.condensation import CONDENSED_LOADS, condense
 from .parameters import catalogue
@@ -30,12 +38,18 @@ _LAZY = {
     "assess": "analysis",
     "write_results": "output.report",
     "check_bridge": "codes.dynamic_check",
+    "BridgeCheck": "codes.dynamic_check",
+    "AxleTrain": "loads.axle_trains",
+    "hslm_a": "loads.axle_trains",
+    "load_axle_train": "loads.axle_trains",
+    "SimpleSpan": "bridge.simple_span",
     "write_check": "output.report",
     "write_report": "output.report",
     "reproduce_table4": "paper.table4",
     "sweep": "study",
     "worst_case": "study",
     "resonance_map": "study",
+    "monte_carlo": "study",
 }
 """Public names and the module each lives in, imported on first use (the chain imports Exudyn)."""
 
@@ -45,7 +59,9 @@ __getattr__ = lazy_attributes(__name__, _LAZY)
 
 __all__ = [
     "CONDENSED_LOADS",
+    "AxleTrain",
     "Bridge",
+    "BridgeCheck",
     "IrregularitySet",
     "Notch",
     "ParameterError",
@@ -53,19 +69,24 @@ __all__ = [
     "RailbridgeWarning",
     "Scenario",
     "ScenarioRun",
+    "SimpleSpan",
     "SimulationError",
     "Train",
     "Undulation",
+    "UnusedParameterWarning",
     "__version__",
     "assess",
     "catalogue",
     "check_bridge",
     "condense",
+    "hslm_a",
+    "load_axle_train",
     "load_bridge",
     "load_irregularities",
     "load_scenario",
     "load_train",
     "load_vehicle",
+    "monte_carlo",
     "reproduce_table4",
     "resonance_map",
     "run_scenario",

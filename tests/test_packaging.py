@@ -166,3 +166,34 @@ def test_nothing_is_cited_outside_the_repository():
     assert found == {}, "cite the paper, a standard or a file of the repository instead"
     # an entry whose files are all mended leaves the list
     assert waiting == present, sorted(present - waiting)
+
+
+@pytest.mark.parametrize(
+    "package",
+    [
+        "railbridge",
+        "railbridge.assessment",
+        "railbridge.bridge",
+        "railbridge.codes",
+        "railbridge.interaction",
+        "railbridge.loads",
+        "railbridge.parameters",
+        "railbridge.study",
+        "railbridge.track",
+        "railbridge.vehicles",
+        "railbridge.verification",
+    ],
+)
+def test_every_public_name_of_a_package_resolves(package):
+    """Each name a package's ``__all__`` lists (those loaded on first use too) is there, and is
+    the object of the module that defines it (the package only gathers it)."""
+    import importlib
+    import types
+
+    module = importlib.import_module(package)
+    for name in module.__all__:
+        value = getattr(module, name)
+        home = getattr(value, "__module__", None)
+        if isinstance(value, types.ModuleType) or not str(home).startswith("railbridge."):
+            continue  # a module, or a constant (which carries no module of its own)
+        assert getattr(importlib.import_module(home), name) is value, f"{package}.{name}"
