@@ -378,6 +378,37 @@ def moving_force_deflection(
     number("bending_stiffness", bending_stiffness, "N m^2", "positive")
     number("mass_per_length", mass_per_length, "kg/m", "positive")
     integer("number_of_modes", number_of_modes, minimum=1)
+    ratios = _damping_ratios(damping_ratio, number_of_modes)
+    sections, times = _sections_and_times(x, t)
+    section_row, time_row = np.atleast_1d(sections), np.atleast_1d(times)
+    crossing_time = span_length / speed
+    amplitude = 2.0 * force / (mass_per_length * span_length)
+    wave = math.sqrt(bending_stiffness / mass_per_length)
+    result = np.zeros((time_row.size, section_row.size))
+    for mode in range(1, number_of_modes + 1):
+        omega = (mode * math.pi / span_length) ** 2 * wave
+        forcing_frequency = mode * math.pi * speed / span_length
+        modal = _moving_force_coordinate(
+            time_row, crossing_time, omega, float(ratios[mode - 1]), forcing_frequency, amplitude
+        )
+        shape = np.sin(mode * math.pi * section_row / span_length)
+        result += modal[:, np.newaxis] * shape[np.newaxis, :]
+    if sections.ndim == 0:
+        result = result[:, 0]
+    if times.ndim == 0:
+        result = result[0]
+    return result
+
+
+def _damping_ratios(damping_ratio: float | np.ndarray, number_of_modes: int) -> np.ndarray:
+    """:func:`moving_force_deflection`'s ``damping_ratio`` as one value per mode [-].
+
+    Raises
+    ------
+    ParameterError
+        If it is neither a number nor ``number_of_modes`` values, or a value is negative or not
+        finite.
+    """
     given = np.asarray(damping_ratio, dtype=float)
     if given.ndim > 1 or (given.ndim == 1 and given.size != number_of_modes):
         raise ParameterError(
@@ -387,35 +418,45 @@ def moving_force_deflection(
     ratios = np.broadcast_to(given, (number_of_modes,))
     if not np.all(np.isfinite(ratios)) or np.any(ratios < 0):
         raise ParameterError(f"damping_ratio must be >= 0 [-], got {damping_ratio!r}")
+    return ratios
+
+
+def _sections_and_times(
+    x: np.ndarray | float, t: np.ndarray | float
+) -> tuple[np.ndarray, np.ndarray]:
+    """The sections [m] and times [s] as float arrays, scalar or one-dimensional.
+
+    Raises
+    ------
+    ParameterError
+        If a value is not finite, or an argument has more than one dimension.
+    """
     sections = np.asarray(x, dtype=float)
     times = np.asarray(t, dtype=float)
     if not np.all(np.isfinite(sections)) or not np.all(np.isfinite(times)):
         raise ParameterError("x [m] and t [s] must be finite")
     if sections.ndim > 1 or times.ndim > 1:
         raise ParameterError("x [m] and t [s] must be scalars or one-dimensional")
+    return sections, times
 
-    crossing_time = span_length / speed
-    time_row = np.atleast_1d(times)
-    forced = np.clip(time_row, 0.0, crossing_time)
-    after = np.maximum(time_row - crossing_time, 0.0)
-    amplitude = 2.0 * force / (mass_per_length * span_length)
-    wave = math.sqrt(bending_stiffness / mass_per_length)
-    result = np.zeros((time_row.size, np.atleast_1d(sections).size))
-    for mode in range(1, number_of_modes + 1):
-        omega = (mode * math.pi / span_length) ** 2 * wave
-        zeta = float(ratios[mode - 1])
-        forcing_frequency = mode * math.pi * speed / span_length
-        q, _ = _modal_response(forced, omega, zeta, forcing_frequency, amplitude)
-        end_q, end_dq = _modal_response(
-            np.array([crossing_time]), omega, zeta, forcing_frequency, amplitude
-        )
-        free, _ = _free_response(after, omega, zeta, float(end_q[0]), float(end_dq[0]))
-        modal = np.where(time_row <= crossing_time, q, free)
-        modal = np.where(time_row < 0.0, 0.0, modal)
-        shape = np.sin(mode * math.pi * np.atleast_1d(sections) / span_length)
-        result += modal[:, np.newaxis] * shape[np.newaxis, :]
-    if sections.ndim == 0:
-        result = result[:, 0]
-    if times.ndim == 0:
-        result = result[0]
-    return result
+
+def _moving_force_coordinate(
+    time: np.ndarray,
+    crossing_time: float,
+    omega: float,
+    zeta: float,
+    forcing_frequency: float,
+    amplitude: float,
+) -> np.ndarray:
+    """One mode's q_j at the times ``time`` [s]: zero before the force enters (t < 0), the
+    response from rest to A sin(Omega t) while it crosses (t <= ``crossing_time``), then the free
+    vibration from the state it leaves."""
+    forced = np.clip(time, 0.0, crossing_time)
+    after = np.maximum(time - crossing_time, 0.0)
+    q, _ = _modal_response(forced, omega, zeta, forcing_frequency, amplitude)
+    end_q, end_dq = _modal_response(
+        np.array([crossing_time]), omega, zeta, forcing_frequency, amplitude
+    )
+    free, _ = _free_response(after, omega, zeta, float(end_q[0]), float(end_dq[0]))
+    modal = np.where(time <= crossing_time, q, free)
+    return np.where(time < 0.0, 0.0, modal)
