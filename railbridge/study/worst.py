@@ -40,6 +40,7 @@ from ..parameters import catalogue
 from ..parameters.catalogue import resolve_reference
 from ..parameters.schema import Meta, unused_keys
 from ..scenario import OPTIONAL_TABLES, Scenario, load_scenario, unused_options
+from ..vehicles.train import Train
 from .executors import open_pool
 from .progress import Progress, progress_sink
 from .spec import ALIASES, StudySpec, WorstSpec, apply, as_spec, objective_column
@@ -359,12 +360,7 @@ def worst_case(
     if study.worst is None:
         raise ParameterError(f"study {study.meta.name!r} has no [worst] table")
     output_folder = Path(output) if output is not None else None
-    if cache is not None:
-        store: ScenarioStore = ScenarioStore(cache)
-    elif output_folder is not None:
-        store = ScenarioStore(output_folder / "scenarios")
-    else:
-        store = MemoryStore()
+    store = _store(cache, output_folder)
     search = _Search(study, objective, store, progress)
     if objective is None:
         with open_pool(processes, scheduler) as pool:
@@ -377,21 +373,8 @@ def worst_case(
     value = -float(found.fun)
     scenario_file = None
     if output_folder is not None:
-        scenario_file = write_scenario(
-            scenario,
-            output_folder / "worst",
-            f"{study.meta.name}-worst",
-            Meta(
-                name=f"{study.meta.name}-worst",
-                source=f"railbridge worst: the optimum of study {study.meta.name!r} "
-                f"({study.path or 'from Python'}), {search.column} = {value:.6g}",
-                assumptions=study.base.meta.assumptions
-                + (
-                    "Set by the worst-case search: "
-                    + ", ".join(f"{p} = {v!r}" for p, v in {**study.fixed, **parameters}.items()),
-                ),
-            ),
-            reference=study.base,
+        scenario_file = _optimum_file(
+            study, scenario, parameters, f"{search.column} = {value:.6g}", output_folder
         )
     result = WorstCase(
         parameters=parameters,
@@ -408,6 +391,41 @@ def worst_case(
     if output_folder is not None:
         write_json(output_folder / WORST_FILE, result.summary())
     return result
+
+
+def _store(cache: str | Path | None, output_folder: Path | None) -> ScenarioStore:
+    """The store of finished scenarios: ``cache``, else ``scenarios/`` in the output folder, else
+    one in memory."""
+    if cache is not None:
+        return ScenarioStore(cache)
+    if output_folder is not None:
+        return ScenarioStore(output_folder / "scenarios")
+    return MemoryStore()
+
+
+def _optimum_file(
+    study: StudySpec,
+    scenario: Scenario,
+    parameters: Mapping[str, float],
+    found: str,
+    output_folder: Path,
+) -> Path:
+    """Write the optimum's ``scenario`` (at the search's ``parameters``) under
+    ``output_folder/worst``, its ``[meta]`` naming the study, what was ``found`` and every value
+    the study set; return the scenario file (:func:`write_scenario`)."""
+    name = f"{study.meta.name}-worst"
+    set_values = {**study.fixed, **parameters}
+    meta = Meta(
+        name=name,
+        source=f"railbridge worst: the optimum of study {study.meta.name!r} "
+        f"({study.path or 'from Python'}), {found}",
+        assumptions=study.base.meta.assumptions
+        + (
+            "Set by the worst-case search: "
+            + ", ".join(f"{p} = {v!r}" for p, v in set_values.items()),
+        ),
+    )
+    return write_scenario(scenario, output_folder / "worst", name, meta, reference=study.base)
 
 
 class _Abort(RailbridgeError):
@@ -595,15 +613,8 @@ def write_scenario(
     """
     folder = Path(folder)
     reference = reference or scenario
-    origin = reference.path
     header = f"Written by railbridge.study: {meta.source}".replace("\n", " ")
-    names = {
-        "bridge": _reference("bridges", reference.names.bridge, origin, "[models] bridge"),
-        "train": _reference("trains", reference.names.train, origin, "[models] train"),
-        "irregularities": _reference(
-            "irregularities", reference.names.irregularities, origin, "[models] irregularities"
-        ),
-    }
+    names = _model_references(reference)
     if scenario.bridge != reference.bridge:
         write_text(
             folder / "bridges" / f"{name}.toml",
@@ -617,39 +628,74 @@ def write_scenario(
         )
         names["irregularities"] = name
     if scenario.train != reference.train:
-        vehicle = scenario.train.vehicle
-        vehicle_ref = scenario.train.composition.vehicle
-        if vehicle != reference.train.vehicle:
-            write_text(
-                folder / "vehicles" / f"{name}.toml",
-                _document(
-                    header,
-                    [f"type = {_toml_value(vehicle.type_name)}", *_toml_tables(vehicle.parameters)],
-                ),
-            )
-            vehicle_ref = name
-        elif origin is not None:
-            train_file = resolve_reference(
-                "trains", reference.names.train, origin, "[models] train"
-            )
-            vehicle_ref = _reference("vehicles", vehicle_ref, train_file, "[composition] vehicle")
-        composition = dataclasses.replace(scenario.train.composition, vehicle=vehicle_ref)
-        train = dataclasses.replace(scenario.train, composition=composition)
-        write_text(
-            folder / "trains" / f"{name}.toml",
-            _document(header, _toml_tables(train, skip=("vehicle",))),
-        )
-        names["train"] = name
+        names["train"] = _write_train(scenario.train, reference, folder, name, header)
     document = dataclasses.replace(
         scenario, meta=meta, names=dataclasses.replace(scenario.names, **names)
     )
-    lines = ["", "[meta]", *_toml_tables(meta), "", "[models]", *_toml_tables(document.names)]
+    path = write_text(
+        folder / "scenarios" / f"{name}.toml", _document(header, _scenario_lines(document))
+    )
+    if scenario_key(load_scenario(path)) != scenario_key(scenario):
+        raise SimulationError(f"{path}: the written scenario does not load back the same")
+    return path
+
+
+def _model_references(reference: Scenario) -> dict[str, str]:
+    """The reference scenario's bridge, train and irregularities as a written scenario file
+    refers to them, by ``[models]`` key (:func:`_reference`)."""
+    origin = reference.path
+    return {
+        "bridge": _reference("bridges", reference.names.bridge, origin, "[models] bridge"),
+        "train": _reference("trains", reference.names.train, origin, "[models] train"),
+        "irregularities": _reference(
+            "irregularities", reference.names.irregularities, origin, "[models] irregularities"
+        ),
+    }
+
+
+def _write_train(train: Train, reference: Scenario, folder: Path, name: str, header: str) -> str:
+    """Write ``trains/NAME.toml`` under ``folder``, and ``vehicles/NAME.toml`` when its vehicle
+    differs from ``reference``'s; return the name the scenario file refers to it by."""
+    vehicle = train.vehicle
+    vehicle_ref = train.composition.vehicle
+    if vehicle != reference.train.vehicle:
+        write_text(
+            folder / "vehicles" / f"{name}.toml",
+            _document(
+                header,
+                [f"type = {_toml_value(vehicle.type_name)}", *_toml_tables(vehicle.parameters)],
+            ),
+        )
+        vehicle_ref = name
+    elif reference.path is not None:
+        train_file = resolve_reference(
+            "trains", reference.names.train, reference.path, "[models] train"
+        )
+        vehicle_ref = _reference("vehicles", vehicle_ref, train_file, "[composition] vehicle")
+    composition = dataclasses.replace(train.composition, vehicle=vehicle_ref)
+    written = dataclasses.replace(train, composition=composition)
+    write_text(
+        folder / "trains" / f"{name}.toml",
+        _document(header, _toml_tables(written, skip=("vehicle",))),
+    )
+    return name
+
+
+def _scenario_lines(document: Scenario) -> list[str]:
+    """The scenario file's TOML lines: ``[meta]``, ``[models]`` and the option tables, without
+    the keys that have no effect with its models (:func:`~railbridge.scenario.unused_options`)
+    at their defaults."""
+    lines = [
+        "",
+        "[meta]",
+        *_toml_tables(document.meta),
+        "",
+        "[models]",
+        *_toml_tables(document.names),
+    ]
     every_key = {table: _keys(getattr(document, table)) for table in OPTIONAL_TABLES}
     unused = unused_options(document, every_key)
     for table in ("conditions", "vehicle_run", "passage"):
         keys = [key for (name, key) in unused if name == table]
         lines += ["", f"[{table}]", *_toml_tables(getattr(document, table), unused={"": keys})]
-    path = write_text(folder / "scenarios" / f"{name}.toml", _document(header, lines))
-    if scenario_key(load_scenario(path)) != scenario_key(scenario):
-        raise SimulationError(f"{path}: the written scenario does not load back the same")
-    return path
+    return lines
