@@ -22,7 +22,7 @@ from ..analysis import run_scenario
 from ..arguments import integer
 from ..assessment.assess import quasi_static_for
 from ..parameters.catalogue import load_published
-from ..quantities import TABLE4, display_scale
+from ..quantities import TABLE4, Quantity, display_scale
 from ..results import compare_with_published, signed_extreme
 from ..scenario import Scenario, load_scenario
 from ..track.irregularities import shift_phases
@@ -95,38 +95,10 @@ def reproduce_table4(
     models: dict[str, dict[str, dict[str, float]]] = {}
     accelerations: dict[str, dict[str, float]] = {}
     for load_model in load_models:
-        progress(f"quasi-static, {load_model} loads ...")
-        quasi_static = quasi_static_for(first, load_model)
-        column = {"quasi_static": {n: e.value for n, e in quasi_static.extremes.items()}}
-        accelerations[load_model] = {}
-        for key, scenario in scenarios.items():
-            progress(f"{scenario.meta.name}, {load_model} loads, {phases} phase(s) ...")
-            maxima, acceleration = _dynamic_maxima(scenario, load_model, phases, bridge_model)
-            column[key] = maxima
-            accelerations[load_model][key] = acceleration
-        models[load_model] = column
-    rows = []
-    for item in TABLE4:
-        name, unit = item.name, item.unit
-        scale, display = display_scale(unit)
-        paper = {
-            key: published[name][key] * scale for key in ("quasi_static", "n5", "n8.7", "n11.7")
-        }
-        row: dict[str, Any] = {
-            "result": name,
-            "unit": display,
-            "paper": paper,
-        }
-        for index, load_model in enumerate(load_models):
-            values = {key: value[name] * scale for key, value in models[load_model].items()}
-            row["model" if index == 0 else f"model_{load_model}"] = values
-            if index == 0:
-                comparison = {key: compare_with_published(values[key], paper[key]) for key in paper}
-                row["relative_difference"] = {
-                    key: c["relative_difference"] for key, c in comparison.items()
-                }
-                row["same_sign"] = {key: c["same_sign"] for key, c in comparison.items()}
-        rows.append(row)
+        models[load_model], accelerations[load_model] = _model_columns(
+            scenarios, load_model, phases, bridge_model, progress
+        )
+    rows = [_table_row(item, published[item.name], models, load_models) for item in TABLE4]
     paper_acceleration = load_published(
         "paper-table4", required={"other": {"max_midspan_acceleration": float}}
     )["other"]["max_midspan_acceleration"]
@@ -144,6 +116,53 @@ def reproduce_table4(
         "phases": phases,
         "load_models": list(load_models),
     }
+
+
+def _model_columns(
+    scenarios: dict[str, Scenario],
+    load_model: str,
+    phases: int,
+    bridge_model: str,
+    progress: Callable[[str], None],
+) -> tuple[dict[str, dict[str, float]], dict[str, float]]:
+    """Our Table 4 columns in one load model, in SI units: the quasi-static column (from the
+    ``"n5"`` scenario) and each dynamic case's maxima (:func:`_dynamic_maxima`), each by column
+    key; and each case's largest mid-span acceleration [m/s^2]."""
+    progress(f"quasi-static, {load_model} loads ...")
+    quasi_static = quasi_static_for(scenarios["n5"], load_model)
+    column = {"quasi_static": {n: e.value for n, e in quasi_static.extremes.items()}}
+    accelerations = {}
+    for key, scenario in scenarios.items():
+        progress(f"{scenario.meta.name}, {load_model} loads, {phases} phase(s) ...")
+        maxima, acceleration = _dynamic_maxima(scenario, load_model, phases, bridge_model)
+        column[key] = maxima
+        accelerations[key] = acceleration
+    return column, accelerations
+
+
+def _table_row(
+    item: Quantity,
+    published: dict[str, Any],
+    models: dict[str, dict[str, dict[str, float]]],
+    load_models: tuple[str, ...],
+) -> dict[str, Any]:
+    """One row of :func:`reproduce_table4`: the ``published`` row and our columns in each load
+    model, in the paper's units; the first load model compared with the paper (relative
+    difference, same sign)."""
+    name = item.name
+    scale, display = display_scale(item.unit)
+    paper = {key: published[key] * scale for key in ("quasi_static", "n5", "n8.7", "n11.7")}
+    row: dict[str, Any] = {"result": name, "unit": display, "paper": paper}
+    for index, load_model in enumerate(load_models):
+        values = {key: value[name] * scale for key, value in models[load_model].items()}
+        row["model" if index == 0 else f"model_{load_model}"] = values
+        if index == 0:
+            comparison = {key: compare_with_published(values[key], paper[key]) for key in paper}
+            row["relative_difference"] = {
+                key: c["relative_difference"] for key, c in comparison.items()
+            }
+            row["same_sign"] = {key: c["same_sign"] for key, c in comparison.items()}
+    return row
 
 
 def format_table4(table: dict[str, Any]) -> str:
