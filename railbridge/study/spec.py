@@ -766,24 +766,11 @@ def study_spec(
     fixed = dict(fixed or {})
     _check_paths(scenario, fixed, f"{where}: [fixed]")
     entries = tuple(entries)
-    listed = {p for e in entries if isinstance(e, Mapping) for p in e}
-    varied = set(fixed) | set(dict(grid or {})) | listed
-    fixed = {**{p: v for p, v in STUDY_DEFAULTS.items() if p not in varied}, **fixed}
+    fixed = _with_defaults(fixed, dict(grid or {}), entries)
     fixed_base = apply(scenario, fixed)
     grid_values = {p: _values(v, f"{where}: [grid] {p!r}") for p, v in dict(grid or {}).items()}
     _check_paths(fixed_base, grid_values, f"{where}: [grid]")
-    for number, entry in enumerate(entries, start=1):
-        if not isinstance(entry, Mapping):
-            raise ParameterError(f"{where}: [[list]] entry {number} must be a table")
-    points = tuple(dict(e) for e in entries)
-    for number, entry in enumerate(points, start=1):
-        _check_paths(fixed_base, entry, f"{where}: [[list]] entry {number}")
-        for path, value in entry.items():
-            if isinstance(value, float) and not math.isfinite(value):
-                raise ParameterError(
-                    f"{where}: [[list]] entry {number} {path!r} must be a finite number, "
-                    f"got {value!r}"
-                )
+    points = _list_entries(fixed_base, entries, where)
     _check_size(
         max(1, len(points)) * math.prod(len(v) for v in grid_values.values()),
         f"{where}: [grid] and [[list]]",
@@ -802,6 +789,42 @@ def study_spec(
         else _resonance_map(resonance_map, fixed_base, f"{where}: [resonance_map]"),
         path=path,
     )
+
+
+def _with_defaults(
+    fixed: dict[str, Any], grid: Mapping[str, Any], entries: tuple[Any, ...]
+) -> dict[str, Any]:
+    """The [fixed] values, after the :data:`STUDY_DEFAULTS` that neither they nor [grid] nor a
+    [[list]] entry set."""
+    listed = {p for e in entries if isinstance(e, Mapping) for p in e}
+    varied = set(fixed) | set(grid) | listed
+    return {**{p: v for p, v in STUDY_DEFAULTS.items() if p not in varied}, **fixed}
+
+
+def _list_entries(
+    fixed_base: Scenario, entries: tuple[Any, ...], where: str
+) -> tuple[dict[str, Any], ...]:
+    """The [[list]] entries as dicts, checked: tables, of paths of ``fixed_base``, without a
+    non-finite number.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``where``, the entry's number and, for a value, its path.
+    """
+    for number, entry in enumerate(entries, start=1):
+        if not isinstance(entry, Mapping):
+            raise ParameterError(f"{where}: [[list]] entry {number} must be a table")
+    points = tuple(dict(e) for e in entries)
+    for number, entry in enumerate(points, start=1):
+        _check_paths(fixed_base, entry, f"{where}: [[list]] entry {number}")
+        for path, value in entry.items():
+            if isinstance(value, float) and not math.isfinite(value):
+                raise ParameterError(
+                    f"{where}: [[list]] entry {number} {path!r} must be a finite number, "
+                    f"got {value!r}"
+                )
+    return points
 
 
 def _warn_overridden(
