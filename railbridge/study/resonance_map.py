@@ -21,13 +21,14 @@ from ..analysis import deck_modes
 from ..assessment.resonance import PASSAGE_HARMONICS
 from ..errors import ParameterError
 from ..io import write_json
-from ..scenario import load_scenario
+from ..scenario import Scenario, load_scenario
 from ..vehicles.modes import vehicle_modes
 from .progress import Progress
 from .spec import (
     HALF_WAVES_PATH,
     PHASE_SHIFT_PATH,
     SPEED_PATH,
+    ResonanceMapSpec,
     StudySpec,
     as_spec,
     get_values,
@@ -217,19 +218,8 @@ def resonance_map(
     fixed_half_waves = _single(get_values(base, HALF_WAVES_PATH), "numbers of half waves")
     column = objective_column(options)
     tables = _sweeps(study, base, output, store, processes, scheduler, progress)
-    done = [r for t in tables.values() for r in t.rows if r["status"] == "done"]
-    if done and column not in done[0]:
-        raise ParameterError(
-            f"[resonance_map] quantity {options.quantity!r} ({options.measure}): no column "
-            f"{column!r} in the sweep table"
-        )
-    unit = next((t.units.get(column, "") for t in tables.values() if column in t.units), "")
-    modes = vehicle_modes(
-        base.train.vehicle,
-        gravity=base.conditions.gravity,
-        gravity_stiffness=base.vehicle_run.gravity_stiffness,
-    )
-    bridge = deck_modes(base.bridge)
+    unit = _column_unit(tables, column, options)
+    car_modes, bridge_modes = _natural_frequencies(base)
     result = ResonanceMap(
         column=column,
         unit=unit,
@@ -242,12 +232,8 @@ def resonance_map(
         ),
         speeds=np.asarray(options.speeds, dtype=float),
         values_against_speed=_envelope(tables["speed"], SPEED_PATH, options.speeds, column),
-        car_modes=tuple(
-            (label, float(f)) for label, f in zip(modes.labels, modes.frequencies, strict=True)
-        ),
-        bridge_modes=tuple(
-            (label, float(f)) for label, f in zip(bridge.names, bridge.frequencies, strict=True)
-        ),
+        car_modes=car_modes,
+        bridge_modes=bridge_modes,
         marked=tuple(_marked_cases(study)),
         car_spacing=base.train.vehicle.length,
         phases=options.phases,
@@ -259,6 +245,43 @@ def resonance_map(
 
         plot_resonance_map(result, output, title=study.meta.name)
     return result
+
+
+def _column_unit(tables: dict[str, SweepTable], column: str, options: ResonanceMapSpec) -> str:
+    """The unit of the mapped ``column`` in the sweep tables ("" if none gives it).
+
+    Raises
+    ------
+    ParameterError
+        If a finished scenario's row has no such column (naming the map's quantity and measure).
+    """
+    done = [r for t in tables.values() for r in t.rows if r["status"] == "done"]
+    if done and column not in done[0]:
+        raise ParameterError(
+            f"[resonance_map] quantity {options.quantity!r} ({options.measure}): no column "
+            f"{column!r} in the sweep table"
+        )
+    return next((t.units.get(column, "") for t in tables.values() if column in t.units), "")
+
+
+def _natural_frequencies(
+    base: Scenario,
+) -> tuple[tuple[tuple[str, float], ...], tuple[tuple[str, float], ...]]:
+    """The car's and the bridge's modes of the base scenario as (label, frequency [Hz]) pairs:
+    the car's in the scenario's reading of gravity, the deck's from its bridge."""
+    modes = vehicle_modes(
+        base.train.vehicle,
+        gravity=base.conditions.gravity,
+        gravity_stiffness=base.vehicle_run.gravity_stiffness,
+    )
+    bridge = deck_modes(base.bridge)
+    car_modes = tuple(
+        (label, float(f)) for label, f in zip(modes.labels, modes.frequencies, strict=True)
+    )
+    bridge_modes = tuple(
+        (label, float(f)) for label, f in zip(bridge.names, bridge.frequencies, strict=True)
+    )
+    return car_modes, bridge_modes
 
 
 def _sweeps(
