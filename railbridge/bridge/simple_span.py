@@ -185,6 +185,64 @@ def _on_span(
     return np.concatenate(steps), np.concatenate(axles)
 
 
+def _kept_modes(span: SimpleSpan, modes: int | None) -> int:
+    """How many modes :func:`simple_span_passage` keeps: ``modes``, or the code's when None
+    (:meth:`SimpleSpan.code_modes`).
+
+    Raises
+    ------
+    ParameterError
+        If ``modes`` is not an integer >= 1, or the count exceeds :data:`MAXIMUM_MODES`.
+    """
+    count = span.code_modes() if modes is None else integer("modes", modes, minimum=1)
+    if count > MAXIMUM_MODES:
+        raise ParameterError(f"modes must be at most {MAXIMUM_MODES} [-], got {count}")
+    return count
+
+
+def _modal_forces(
+    span: SimpleSpan,
+    loads: np.ndarray,
+    steps: np.ndarray,
+    where: np.ndarray,
+    size: int,
+    count: int,
+) -> np.ndarray:
+    """The modal loads sum_k P_k phi_j(x_k) / (m L / 2) [m/s^2], (``size``, ``count``): the
+    ``loads`` [N] at the positions ``where`` [m] on the span, summed over the step of each
+    (``steps``)."""
+    weights = loads / span.modal_mass
+    # sin(j t), j = 1 ... N, by the recurrence sin((j + 1) t) = 2 cos t sin(j t) - sin((j - 1) t)
+    theta = np.pi * where / span.span_length
+    twice_cosine = 2.0 * np.cos(theta)
+    previous, current = np.zeros_like(theta), np.sin(theta)
+    forces = np.empty((size, count))
+    for j in range(count):
+        forces[:, j] = np.bincount(steps, weights * current, minlength=size)
+        previous, current = current, twice_cosine * current - previous
+    return forces
+
+
+def _static_deflection(
+    span: SimpleSpan,
+    x: float,
+    loads: np.ndarray,
+    steps: np.ndarray,
+    where: np.ndarray,
+    size: int,
+) -> np.ndarray:
+    """The exact static deflection at ``x`` [m] of the ``loads`` [N] at the positions ``where``
+    [m] (:func:`point_load_deflection`), summed over the step of each (``steps``): (``size``,)
+    [m]."""
+    return np.bincount(
+        steps,
+        point_load_deflection(
+            x, where[:, None], loads[:, None], span.span_length, span.bending_stiffness
+        ),
+        minlength=size,
+    )
+
+
 def simple_span_passage(
     span: SimpleSpan,
     train: AxleTrain,
@@ -222,9 +280,7 @@ def simple_span_passage(
     length = span.span_length
     x = length / 2 if section is None else number("section", section, "m", "non_negative")
     correction = modes is None
-    count = span.code_modes() if modes is None else integer("modes", modes, minimum=1)
-    if count > MAXIMUM_MODES:
-        raise ParameterError(f"modes must be at most {MAXIMUM_MODES} [-], got {count}")
+    count = _kept_modes(span, modes)
     frequencies = span.frequencies(count)
     omega = 2 * np.pi * frequencies
     if time_step is None:
@@ -235,15 +291,7 @@ def simple_span_passage(
     # the (step, axle) pairs with the axle on the span (the first enters at t = 0): only they load
     steps, axles = _on_span(train, speed, time, length)
     where = speed * time[steps] - train.positions[axles]
-    weights = train.loads[axles] / span.modal_mass
-    # sin(j t), j = 1 ... N, by the recurrence sin((j + 1) t) = 2 cos t sin(j t) - sin((j - 1) t)
-    theta = np.pi * where / length
-    twice_cosine = 2.0 * np.cos(theta)
-    previous, current = np.zeros_like(theta), np.sin(theta)
-    forces = np.empty((time.size, count))
-    for j in range(count):
-        forces[:, j] = np.bincount(steps, weights * current, minlength=time.size)
-        previous, current = current, twice_cosine * current - previous
+    forces = _modal_forces(span, train.loads[axles], steps, where, time.size, count)
     if rayleigh is None:
         damping = 2 * span.damping_ratio * omega
     else:
@@ -253,13 +301,7 @@ def simple_span_passage(
     at = span.shapes(x, count)
     displacement = q @ at
     if correction:
-        exact = np.bincount(
-            steps,
-            point_load_deflection(
-                x, where[:, None], train.loads[axles][:, None], length, span.bending_stiffness
-            ),
-            minlength=time.size,
-        )
+        exact = _static_deflection(span, x, train.loads[axles], steps, where, time.size)
         displacement = displacement + exact - (forces / omega**2) @ at
     return SpanResponse(
         time=time,
