@@ -159,16 +159,7 @@ def build_bridge(
     BridgeSystem
         The item numbers and the base force vector.
     """
-    if not isinstance(mbs, exu.MainSystem):
-        raise ParameterError(f"mbs must be an exudyn MainSystem, got {type(mbs).__name__}")
-    _check_model(model)
-    number("gravity", gravity, "m/s^2", "non_negative")
-    if damping is not None:
-        if len(damping) != 2:
-            raise ParameterError(f"damping must be (alpha [1/s], beta [s]), got {damping!r}")
-        for name, value, unit in zip(("alpha", "beta"), damping, ("1/s", "s"), strict=True):
-            number(f"damping {name}", value, unit, "non_negative")
-
+    _check_build_inputs(mbs, model, damping, gravity)
     size = model.number_of_dofs
     zeros = [0.0] * size
     node = mbs.AddNode(
@@ -192,7 +183,47 @@ def build_bridge(
             alpha * model.mass_matrix + beta * model.stiffness_matrix
         )
     beam_object = mbs.AddObject(ObjectGenericODE2(**items))
+    constraints = _bearings(mbs, model, node)
+    base_force.setflags(write=False)
+    return BridgeSystem(
+        model=model,
+        node_number=int(node),
+        object_number=int(beam_object),
+        constraint_numbers=constraints,
+        base_force_vector=base_force,
+    )
 
+
+def _check_build_inputs(
+    mbs: exu.MainSystem,
+    model: BeamModel,
+    damping: RayleighDamping | tuple[float, float] | None,
+    gravity: float,
+) -> None:
+    """Check :func:`build_bridge`'s arguments.
+
+    Raises
+    ------
+    ParameterError
+        If ``mbs`` is not an Exudyn ``MainSystem`` or ``model`` not a :class:`BeamModel`, if
+        ``gravity`` is negative, or if ``damping`` is not two coefficients >= 0.
+    """
+    if not isinstance(mbs, exu.MainSystem):
+        raise ParameterError(f"mbs must be an exudyn MainSystem, got {type(mbs).__name__}")
+    _check_model(model)
+    number("gravity", gravity, "m/s^2", "non_negative")
+    if damping is not None:
+        if len(damping) != 2:
+            raise ParameterError(f"damping must be (alpha [1/s], beta [s]), got {damping!r}")
+        for name, value, unit in zip(("alpha", "beta"), damping, ("1/s", "s"), strict=True):
+            number(f"damping {name}", value, unit, "non_negative")
+
+
+def _bearings(
+    mbs: exu.MainSystem, model: BeamModel, node: exu.NodeIndex
+) -> tuple[tuple[str, int], ...]:
+    """Hold the model's constrained DOFs of the beam's ``node`` to a ground node, one
+    coordinate constraint each; return (bearing DOF's name, constraint number) pairs."""
     ground = mbs.AddNode(NodePointGround())
     ground_marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=ground, coordinate=0))
     constraints = []
@@ -200,14 +231,7 @@ def build_bridge(
         marker = mbs.AddMarker(MarkerNodeCoordinate(nodeNumber=node, coordinate=int(index)))
         constraint = mbs.AddObject(CoordinateConstraint(markerNumbers=[ground_marker, marker]))
         constraints.append((name, int(constraint)))
-    base_force.setflags(write=False)
-    return BridgeSystem(
-        model=model,
-        node_number=int(node),
-        object_number=int(beam_object),
-        constraint_numbers=tuple(constraints),
-        base_force_vector=base_force,
-    )
+    return tuple(constraints)
 
 
 @dataclass(frozen=True, slots=True)
