@@ -66,6 +66,23 @@ def in_two_processes(
     sys.stdout.flush()
     sys.stderr.flush()
     reading, writing = os.pipe()
+    child = _fork(reading, writing)
+    if child is None:  # no fork possible (a process limit): all here
+        return [job() for job in here], [job() for job in there]
+    if child == 0:  # pragma: no cover - runs in the child, which ends here whatever happens
+        try:
+            os.close(reading)
+            _child(there, writing)
+        finally:
+            os._exit(1)
+    os.close(writing)
+    done_here, message, status = _here_then_wait(here, child, reading)
+    return done_here, _childs_results(message, status)
+
+
+def _fork(reading: int, writing: int) -> int | None:
+    """Fork, the collector's objects frozen across it: the child's process id in the parent, 0 in
+    the child, None (the pipe's ends ``reading`` and ``writing`` closed) if no fork is possible."""
     # the child's collections leave the parent's objects (and pages) alone; a caller's own
     # freeze is kept as it is
     freezing = gc.get_freeze_count() == 0
@@ -78,21 +95,23 @@ def in_two_processes(
             # draws and writes its files before os._exit
             warnings.simplefilter("ignore", DeprecationWarning)
             child = os.fork()
-    except OSError:  # no fork possible (a process limit): all here
+    except OSError:
         if freezing:
             gc.unfreeze()
         os.close(reading)
         os.close(writing)
-        return [job() for job in here], [job() for job in there]
-    if child == 0:  # pragma: no cover - runs in the child, which ends here whatever happens
-        try:
-            os.close(reading)
-            _child(there, writing)
-        finally:
-            os._exit(1)
-    if freezing:
+        return None
+    if child != 0 and freezing:
         gc.unfreeze()
-    os.close(writing)
+    return child
+
+
+def _here_then_wait(
+    here: Sequence[Callable[[], Any]], child: int, reading: int
+) -> tuple[list[Any], bytes, int]:
+    """Run the jobs ``here`` while the child works, then read its whole message from the pipe's
+    end ``reading`` (closed after) and wait for it to end; return the results here, the message
+    and the child's wait status. On any exception the child is killed first."""
     try:
         done_here = [job() for job in here]
         message = _read_all(reading)
@@ -104,6 +123,19 @@ def in_two_processes(
         raise
     finally:
         os.close(reading)
+    return done_here, message, status
+
+
+def _childs_results(message: bytes, status: int) -> list[Any]:
+    """The child's results from its ``message``, or its exception raised here.
+
+    Raises
+    ------
+    Exception
+        The child's exception, as it sent it.
+    RuntimeError
+        If the message is empty or cut short (the child was killed; its wait ``status`` named).
+    """
     try:
         kind, value = pickle.loads(message)
     except Exception as error:  # nothing, or a message cut short: the child was killed
@@ -112,7 +144,7 @@ def in_two_processes(
         ) from error
     if kind == "error":
         raise value
-    return done_here, value
+    return value
 
 
 def _ending(status: int) -> str:
