@@ -244,14 +244,33 @@ def evaluate_scenarios(
         ``outputs`` and ``units``, else ``error``.
     """
     records: list[Record | None] = [None] * len(scenarios)
-    todo: dict[str, list[int]] = {}
-    tasks: dict[str, Scenario] = {}
     bar = ProgressBar(len(scenarios), label, progress)
 
     def finish(index: int, record: Record, computed: bool) -> None:
         records[index] = {**record, "computed": computed}
         bar.update(computed=computed, failed=record["status"] != "done", unbuilt=not record["key"])
 
+    todo, tasks = _to_compute(scenarios, cache, finish)
+    try:
+        if tasks and pool is None:
+            with open_pool(processes, scheduler) as opened:
+                _run_tasks(opened, tasks, todo, cache, finish, on_result)
+        elif tasks:
+            _run_tasks(pool, tasks, todo, cache, finish, on_result)
+    finally:
+        bar.close()
+    return [r for r in records if r is not None]
+
+
+def _to_compute(
+    scenarios: Sequence[Scenario | BaseException],
+    cache: ScenarioStore,
+    finish: Callable[[int, Record, bool], None],
+) -> tuple[dict[str, list[int]], dict[str, Scenario]]:
+    """Sort the scenarios: ``finish`` each unbuilt one (a failed record) and each stored one; the
+    others by key, once each: the indices of the scenarios that have it, and the scenario."""
+    todo: dict[str, list[int]] = {}
+    tasks: dict[str, Scenario] = {}
     for index, scenario in enumerate(scenarios):
         if isinstance(scenario, BaseException):
             finish(index, {"key": "", "status": "failed", "error": _message(scenario)}, False)
@@ -266,15 +285,7 @@ def evaluate_scenarios(
             continue
         todo[key] = [index]
         tasks[key] = scenario
-    try:
-        if tasks and pool is None:
-            with open_pool(processes, scheduler) as opened:
-                _run_tasks(opened, tasks, todo, cache, finish, on_result)
-        elif tasks:
-            _run_tasks(pool, tasks, todo, cache, finish, on_result)
-    finally:
-        bar.close()
-    return [r for r in records if r is not None]
+    return todo, tasks
 
 
 def _run_tasks(
