@@ -302,33 +302,11 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     """
     path = resolve("scenarios", name_or_path)
     document = read_toml(path)
-    for key in document:
-        if key not in TABLES:
-            raise ParameterError(f"{path}: unknown table [{key}]{suggest(key, TABLES)}")
-    values: dict[str, Any] = {}
-    for key, cls in TABLES.items():
-        if key not in document:
-            if key in OPTIONAL_TABLES:
-                values[key] = cls()
-                continue
-            raise ParameterError(f"{path}: missing table [{key}]")
-        values[key] = build_table(cls, document[key], path, key)
+    values = _scenario_tables(document, path)
     names: ModelNames = values["models"]
     if values["meta"].reference is not None:
         published_part(values["meta"].reference, f"{path}: [meta] reference")
-    train = load_train(resolve_reference("trains", names.train, path, "[models] train"))
-    irregularities = load_irregularities(
-        resolve_reference("irregularities", names.irregularities, path, "[models] irregularities")
-    )
-    try:
-        # the notches name wheels and cars: the train's
-        check_notch_wheels(train.vehicle, irregularities)
-        check_notch_cars(train, irregularities)
-    except ParameterError as error:
-        raise ParameterError(
-            f"{path}: [models] irregularities {names.irregularities!r} on train "
-            f"{names.train!r}: {error}"
-        ) from error
+    train, irregularities = _train_and_irregularities(names, path)
     check_interaction(values["passage"], values["vehicle_run"], where=str(path))
     scenario = Scenario(
         meta=values["meta"],
@@ -345,6 +323,55 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     for (table, key), reason in unused_options(scenario, document).items():
         warn_unused(path, table, key, document[table][key], "", reason)
     return scenario
+
+
+def _scenario_tables(document: dict[str, Any], path: Path) -> dict[str, Any]:
+    """The scenario file's tables as value objects, by table name; an optional table left out
+    is its defaults.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``path``: an unknown or missing table, or a table's bad key or value.
+    """
+    for key in document:
+        if key not in TABLES:
+            raise ParameterError(f"{path}: unknown table [{key}]{suggest(key, TABLES)}")
+    values: dict[str, Any] = {}
+    for key, cls in TABLES.items():
+        if key not in document:
+            if key in OPTIONAL_TABLES:
+                values[key] = cls()
+                continue
+            raise ParameterError(f"{path}: missing table [{key}]")
+        values[key] = build_table(cls, document[key], path, key)
+    return values
+
+
+def _train_and_irregularities(names: ModelNames, path: Path) -> tuple[Train, IrregularitySet]:
+    """The scenario's train and irregularities, loaded by their ``[models]`` names from the file
+    ``path``, their notches checked against the train's wheels and cars.
+
+    Raises
+    ------
+    ParameterError
+        If a model does not load, or a notch names a wheel or a car the train does not have
+        (naming ``path``, both models and the notch).
+    """
+    train = load_train(resolve_reference("trains", names.train, path, "[models] train"))
+    irregularities = load_irregularities(
+        resolve_reference("irregularities", names.irregularities, path, "[models] irregularities")
+    )
+    try:
+        # the notches name wheels and cars: the train's
+        check_notch_wheels(train.vehicle, irregularities)
+        check_notch_cars(train, irregularities)
+    except ParameterError as error:
+        raise ParameterError(
+            f"{path}: [models] irregularities {names.irregularities!r} on train "
+            f"{names.train!r}: {error}"
+        ) from error
+    return train, irregularities
 
 
 PASSAGE_ON_MODES = ("bridge_model", "cutoff_frequency", "modal_integrator", "load_scheme")
