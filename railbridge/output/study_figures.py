@@ -101,7 +101,28 @@ def plot_resonance_map(resonance: Any, folder: str | Path, title: str = "") -> l
     label = f"|{resonance.column}|" + (f" [{unit}]" if unit else "")
     modes = {"car": resonance.car_modes, "bridge": resonance.bridge_modes}
     paths = []
-    for name, x, values, position_of, x_label, fixed, marks in (
+    for name, x, values, position_of, x_label, fixed, marks in _map_panels(resonance):
+        figure = Figure(figsize=(8.0, 4.5), layout="constrained")
+        axis = figure.subplots()
+        _panel(axis, np.asarray(x), np.asarray(values), position_of, modes, marks, scale)
+        if name == SPEED_FIGURE:
+            _critical_speed_lines(axis, resonance.critical_speeds())
+        axis.set_xlabel(x_label)
+        axis.set_ylabel(label)
+        envelope = f"; worst of {resonance.phases} phases" if resonance.phases > 1 else ""
+        axis.set_title(
+            f"{title + ': ' if title else ''}{fixed}{envelope}; lines where f = V n / (2 l) "
+            "meets a mode",
+            fontsize=9,
+        )
+        paths.append(save_figure(figure, folder / name))
+    return paths
+
+
+def _map_panels(resonance: Any) -> tuple[tuple[Any, ...], ...]:
+    """The two figures of :func:`plot_resonance_map`, each as (file name, x, values, the
+    x of a frequency, x label, the fixed values' text, the marked cases' (name, x))."""
+    return (
         (
             HALF_WAVES_FIGURE,
             resonance.half_waves,
@@ -120,32 +141,22 @@ def plot_resonance_map(resonance: Any, folder: str | Path, title: str = "") -> l
             f"n = {resonance.fixed_half_waves:g}, l = {resonance.length:g} m",
             [(m["name"], resonance.speed_at(m["frequency_hz"])) for m in resonance.marked],
         ),
-    ):
-        figure = Figure(figsize=(8.0, 4.5), layout="constrained")
-        axis = figure.subplots()
-        _panel(axis, np.asarray(x), np.asarray(values), position_of, modes, marks, scale)
-        if name == SPEED_FIGURE:
-            for critical in resonance.critical_speeds():
-                axis.axvline(critical["speed_m_s"], color="C3", ls="-.", lw=0.9)
-                axis.annotate(
-                    f"{critical['harmonic']} V / d = f1",
-                    (critical["speed_m_s"], 0.98),
-                    xycoords=("data", "axes fraction"),
-                    rotation=90,
-                    va="top",
-                    fontsize=7,
-                    color="C3",
-                )
-        axis.set_xlabel(x_label)
-        axis.set_ylabel(label)
-        envelope = f"; worst of {resonance.phases} phases" if resonance.phases > 1 else ""
-        axis.set_title(
-            f"{title + ': ' if title else ''}{fixed}{envelope}; lines where f = V n / (2 l) "
-            "meets a mode",
-            fontsize=9,
+    )
+
+
+def _critical_speed_lines(axis: Any, critical_speeds: list[dict[str, float]]) -> None:
+    """A dash-dotted line at each critical speed V = f_1 d / k [m/s], labelled by its harmonic."""
+    for critical in critical_speeds:
+        axis.axvline(critical["speed_m_s"], color="C3", ls="-.", lw=0.9)
+        axis.annotate(
+            f"{critical['harmonic']} V / d = f1",
+            (critical["speed_m_s"], 0.98),
+            xycoords=("data", "axes fraction"),
+            rotation=90,
+            va="top",
+            fontsize=7,
+            color="C3",
         )
-        paths.append(save_figure(figure, folder / name))
-    return paths
 
 
 DAMPING_SOURCES = {
