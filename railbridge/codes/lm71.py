@@ -122,41 +122,60 @@ def lm71_extreme(
     # the centres of the group: from wholly before the deck (its distributed load over all of
     # it) to wholly after it
     centres = np.arange(stations[0] - half, stations[-1] + half + step, step)
-    # the distributed load's share, per metre, as a cumulative integral of the line's positive
-    # and negative parts (trapezoids on the stations: exact for a line linear between them)
+    outside_pos, outside_neg = _outside_integrals(stations, lines, centres, half)
+    forces = _point_forces(stations, lines, centres + (group - group[-1] / 2)[:, np.newaxis])
+    largest = np.max(forces + LM71_DISTRIBUTED_LOAD * outside_pos, axis=1)
+    least = np.min(forces + LM71_DISTRIBUTED_LOAD * outside_neg, axis=1)
+    return largest, least
+
+
+def _outside_integrals(
+    stations: np.ndarray, lines: np.ndarray, centres: np.ndarray, half: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """(n_q, n_c) the integrals of each line's positive and of its negative part over the deck
+    outside the group's clear zone, ``half`` [m] either side of each of its ``centres`` [m]: the
+    quantity under 1 N/m where the line adds to its largest and to its least value."""
+    # cumulative integrals of the positive and negative parts (trapezoids on the stations:
+    # exact for a line linear between them)
     positive, negative = np.maximum(lines, 0.0), np.minimum(lines, 0.0)
-
-    def cumulative(values: np.ndarray) -> np.ndarray:
-        parts = 0.5 * (values[:, 1:] + values[:, :-1]) * np.diff(stations)
-        return np.concatenate([np.zeros((values.shape[0], 1)), np.cumsum(parts, axis=1)], axis=1)
-
-    def integral(total: np.ndarray, values: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """(n_q, n_c) the integral of ``values`` from a to b (clipped to the deck)."""
-        out = np.empty((values.shape[0], a.size))
-        for q in range(values.shape[0]):
-            at_a = np.interp(np.clip(a, stations[0], stations[-1]), stations, total[q])
-            at_b = np.interp(np.clip(b, stations[0], stations[-1]), stations, total[q])
-            out[q] = at_b - at_a
-        return out
-
-    total_pos, total_neg = cumulative(positive), cumulative(negative)
+    total_pos, total_neg = _cumulative(stations, positive), _cumulative(stations, negative)
     start, end = np.full(centres.size, stations[0]), np.full(centres.size, stations[-1])
-    outside_pos = integral(total_pos, positive, start, centres - half) + integral(
-        total_pos, positive, centres + half, end
+    outside_pos = _integral(stations, total_pos, start, centres - half) + _integral(
+        stations, total_pos, centres + half, end
     )
-    outside_neg = integral(total_neg, negative, start, centres - half) + integral(
-        total_neg, negative, centres + half, end
+    outside_neg = _integral(stations, total_neg, start, centres - half) + _integral(
+        stations, total_neg, centres + half, end
     )
-    forces = np.zeros((lines.shape[0], centres.size))
-    for offset in group - group[-1] / 2:
-        x = centres + offset
+    return outside_pos, outside_neg
+
+
+def _cumulative(stations: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """(n_q, n_s) the trapezoidal integral of each row of ``values`` from the first station."""
+    parts = 0.5 * (values[:, 1:] + values[:, :-1]) * np.diff(stations)
+    return np.concatenate([np.zeros((values.shape[0], 1)), np.cumsum(parts, axis=1)], axis=1)
+
+
+def _integral(stations: np.ndarray, total: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(n_q, n_c) the integral from a to b (clipped to the deck), from the cumulative ``total``
+    (:func:`_cumulative`) read linearly between the stations."""
+    out = np.empty((total.shape[0], a.size))
+    for q in range(total.shape[0]):
+        at_a = np.interp(np.clip(a, stations[0], stations[-1]), stations, total[q])
+        at_b = np.interp(np.clip(b, stations[0], stations[-1]), stations, total[q])
+        out[q] = at_b - at_a
+    return out
+
+
+def _point_forces(stations: np.ndarray, lines: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """(n_q, n_c) each quantity under LM71's point forces at ``positions`` [m], (n_forces, n_c):
+    each force's position for each of the group's; a force off the deck adds nothing."""
+    forces = np.zeros((lines.shape[0], positions.shape[1]))
+    for x in positions:
         on = (x >= stations[0]) & (x <= stations[-1])
         for q in range(lines.shape[0]):
             forces[q] += np.where(on, np.interp(x, stations, lines[q]), 0.0)
     forces *= LM71_AXLE_LOAD
-    largest = np.max(forces + LM71_DISTRIBUTED_LOAD * outside_pos, axis=1)
-    least = np.min(forces + LM71_DISTRIBUTED_LOAD * outside_neg, axis=1)
-    return largest, least
+    return forces
 
 
 @dataclass(frozen=True)
