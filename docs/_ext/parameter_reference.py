@@ -32,6 +32,8 @@ from sphinx.application import Sphinx
 from sphinx.util import logging
 from sphinx.util.docutils import SphinxDirective
 
+from railbridge.parameters.templates import field_descriptions
+
 logger = logging.getLogger(__name__)
 
 
@@ -223,17 +225,6 @@ def _summary_of(cls: type) -> str:
     return " ".join(doc["Summary"] + doc["Extended Summary"]).strip()
 
 
-def _descriptions(cls: type) -> dict[str, str]:
-    """Each field's description from the class's numpydoc ``Parameters`` section."""
-    doc = NumpyDocString(inspect.getdoc(cls) or "")
-    found = {}
-    for parameter in doc["Parameters"]:
-        text = " ".join(line.strip() for line in parameter.desc).strip()
-        for name in parameter.name.split(","):
-            found[name.strip()] = text
-    return found
-
-
 def _type_text(hint: Any) -> str:
     origin = typing.get_origin(hint)
     if origin in (types.UnionType, typing.Union):
@@ -271,7 +262,8 @@ def field_rows(cls: type) -> list[dict[str, str]]:
     """One row per field of ``cls``: key, type, unit, range, default, description."""
     arguments = importlib.import_module("railbridge.arguments")
     hints = typing.get_type_hints(cls)
-    descriptions = _descriptions(cls)
+    # the same reading of the docstrings as the templates of `railbridge new`, markup kept
+    descriptions = field_descriptions(cls)
     rows = []
     for f in dataclasses.fields(cls):
         metadata = f.metadata

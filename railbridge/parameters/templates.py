@@ -48,9 +48,9 @@ def _plain(text: str) -> str:
     return " ".join(_LITERAL.sub(r"\1", _ROLE.sub(role, text)).split())
 
 
-def field_docs(cls: type) -> dict[str, str]:
-    """Each field's description in the ``Parameters`` section of ``cls``'s docstring, as plain
-    text (``"start, end : float"`` gives the same text to both names).
+def field_descriptions(cls: type) -> dict[str, str]:
+    """Each field's description in the ``Parameters`` section of ``cls``'s docstring, its markup
+    kept, on one line (``"start, end : float"`` gives the same text to both names).
 
     Parameters
     ----------
@@ -60,7 +60,7 @@ def field_docs(cls: type) -> dict[str, str]:
     Returns
     -------
     dict of str to str
-        Field name to its description (empty for a field the docstring does not describe).
+        Field name to its description (empty for a field the docstring names without one).
     """
     lines = (inspect.getdoc(cls) or "").splitlines()
     docs: dict[str, str] = {}
@@ -81,7 +81,13 @@ def field_docs(cls: type) -> dict[str, str]:
         elif line.strip():
             for name in names:
                 docs[name] = f"{docs[name]} {line.strip()}".strip()
-    return {name: _plain(text) for name, text in docs.items()}
+    return docs
+
+
+def field_docs(cls: type) -> dict[str, str]:
+    """:func:`field_descriptions` as plain text, the markup dropped (a literal as its text, a
+    cross-reference as its target's name): a template's comments."""
+    return {name: _plain(text) for name, text in field_descriptions(cls).items()}
 
 
 def summary(cls: type) -> str:
