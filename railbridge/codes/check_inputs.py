@@ -185,11 +185,8 @@ def _percent(ratio: float) -> str:
 def file_damping_ratio(bridge: Any) -> float | None:
     """The damping ratio a bridge file gives its deck [-]: ``[damping] damping_ratio`` of a
     beam, the one ratio of every imported mode; None where there is none (or several)."""
-    if isinstance(bridge, ImportedBridge):
-        try:
-            ratios = np.unique(bridge.damping_ratios)
-        except (AssertionError, AttributeError):
-            return None
+    if isinstance(bridge, ImportedBridge):  # every mode's ratio is checked on load
+        ratios = np.unique(bridge.damping_ratios)
         return float(ratios[0]) if ratios.size == 1 else None
     damping = getattr(bridge, "damping", None)
     return None if damping is None else float(damping.damping_ratio)
