@@ -31,6 +31,7 @@ __all__ = [
     "CheckOptions",
     "check_damping_ratio",
     "check_line_speed",
+    "damping_choice",
     "file_damping_ratio",
 ]
 
@@ -65,6 +66,26 @@ def check_line_speed(line_speed: Any) -> float:
             "command's --line-speed-kmh takes km/h)"
         )
     return line
+
+
+def damping_choice(damping_ratio: Any) -> float | str | None:
+    """A check's ``damping_ratio`` checked: None, ``"table"``, ``"file"`` or a ratio in [0, 1)
+    [-] (returned as a float).
+
+    Raises
+    ------
+    ParameterError
+        Another string, or a number outside [0, 1).
+    """
+    if damping_ratio is None:
+        return None
+    if isinstance(damping_ratio, str):
+        if damping_ratio not in DAMPING_CHOICES:
+            raise ParameterError(
+                f"damping_ratio must be a number [-], 'table' or 'file', got {damping_ratio!r}"
+            )
+        return damping_ratio
+    return number("damping_ratio", damping_ratio, "-", "fraction")
 
 
 @dataclass(frozen=True)
@@ -120,13 +141,7 @@ class CheckOptions:
         choice("comfort", self.comfort, tuple(en1990_comfort_levels()))
         step = number("vehicle_speed_step", self.vehicle_speed_step, "m/s", "positive")
         object.__setattr__(self, "vehicle_speed_step", step)
-        ratio = self.damping_ratio
-        if isinstance(ratio, str) and ratio not in DAMPING_CHOICES:
-            raise ParameterError(
-                f"damping_ratio must be a number [-], 'table' or 'file', got {ratio!r}"
-            )
-        if ratio is not None and not isinstance(ratio, str):
-            number("damping_ratio", ratio, "-", "fraction")
+        damping_choice(self.damping_ratio)
 
 
 @dataclass(frozen=True)
@@ -268,14 +283,11 @@ def check_damping_ratio(
             )
         text = f"{_percent(own)}: the bridge file's own damping_ratio"
         return CheckDamping(own, "file", text, file_ratio=own)
-    if damping_ratio is None or damping_ratio == "table":
+    choice_or_ratio = damping_choice(damping_ratio)
+    if choice_or_ratio is None or choice_or_ratio == "table":
         damping = _table_damping(bridge_type, max(bridge.geometry.span_lengths), own)
-    elif isinstance(damping_ratio, str):
-        raise ParameterError(
-            f"damping_ratio must be a number [-], 'table' or 'file', got {damping_ratio!r}"
-        )
     else:
-        ratio = number("damping_ratio", damping_ratio, "-", "fraction")
+        ratio = float(choice_or_ratio)
         given = "given to the check (--damping or damping_ratio), not EN 1991-2 Table 6.6's"
         text = f"{_percent(ratio)}: {given}"
         damping = CheckDamping(ratio, "given", text, file_ratio=own)
